@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(castel VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "A C++20 curve kernel for CAD: Bezier, Hermite, Lagrange, B-spline and NURBS curves")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Release or Debug" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CASTEL_BUILD_TESTS "Build the Boost.Test suites" ON)
+option(CASTEL_BUILD_CLI "Build the castel command-line tool" ON)
+option(CASTEL_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
+
+# Warnings for project code only; third-party headers come in as SYSTEM.
+add_library(castel_warnings INTERFACE)
+target_compile_options(castel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${CASTEL_WARNINGS_AS_ERRORS}>:-Werror>)
+
+include(GNUInstallDirs)
+
+add_subdirectory(kernel)
+add_subdirectory(adapters/json)
+if(CASTEL_BUILD_CLI)
+  add_subdirectory(plugins/cli)
+endif()
+if(CASTEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# find_package(castel) for other projects: castel::kernel, castel::json.
+include(CMakePackageConfigHelpers)
+install(TARGETS castel_warnings EXPORT castelTargets)
+install(EXPORT castelTargets NAMESPACE castel:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castel)
+configure_package_config_file(cmake/castelConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/castelConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castel)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/castelConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/castelConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/castelConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castel)

@@ -1,0 +1,32 @@
+// Parameter values for curves through points: uniform, chord length or centripetal
+// (Lee 1989, "Choosing nodes in parametric curve interpolation").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "castel/vec.hpp"
+
+namespace castel {
+
+enum class Parametrization { uniform, chord, centripetal };
+
+Parametrization parse_parametrization(const std::string& name);
+const char* to_string(Parametrization p);
+
+/// t[0] = 0 and t[i+1] - t[i] = 1, |P[i+1] - P[i]| or |P[i+1] - P[i]|^(1/2). The values are
+/// not normalised, so chord length parameters are arc lengths of the polygon. Chord and
+/// centripetal need distinct consecutive points: a repeated point is an error naming it.
+template <int D>
+std::vector<double> parametrize(const std::vector<Vec<D>>& points, Parametrization p);
+
+/// Checks user-given parameters: one per point, finite and strictly increasing.
+/// `what` names them in messages (`params`).
+void check_parameters(const std::vector<double>& params, std::size_t point_count,
+                      const char* what = "params");
+
+/// Checks points: at least `min_count`, all coordinates finite. `what` names them.
+template <int D>
+void check_points(const std::vector<Vec<D>>& points, std::size_t min_count, const char* what);
+
+}  // namespace castel

@@ -1,0 +1,182 @@
+#include "castel/bezier.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "castel/error.hpp"
+#include "castel/format.hpp"
+#include "castel/parametrization.hpp"
+#include "castel/rational.hpp"
+
+namespace castel {
+
+double binomial(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  if (k > n - k) k = n - k;
+  double c = 1.0;
+  // Each partial product c * (n - k + i) / i is itself a binomial coefficient, so it is an
+  // integer and exact while below 2^53.
+  for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+  return c;
+}
+
+std::vector<double> bernstein_basis(int n, double t) {
+  std::vector<double> b(static_cast<std::size_t>(n) + 1, 0.0);
+  b[0] = 1.0;
+  const double s = 1.0 - t;
+  for (int j = 1; j <= n; ++j) {
+    double saved = 0.0;
+    for (int k = 0; k < j; ++k) {
+      const double temp = b[k];
+      b[k] = saved + s * temp;
+      saved = t * temp;
+    }
+    b[j] = saved;
+  }
+  return b;
+}
+
+namespace {
+
+void check_weights(const std::vector<double>& weights, std::size_t count) {
+  if (weights.empty()) return;
+  if (weights.size() != count)
+    throw Error("weights: " + std::to_string(count) + " are needed, one per pole, got " +
+                std::to_string(weights.size()));
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (!std::isfinite(weights[i]) || !(weights[i] > 0))
+      throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
+                  " must be finite and > 0");
+}
+
+// In-place de Casteljau on points q[0..m], `steps` levels: q[0..m-steps] holds the result.
+template <class P>
+void de_casteljau_steps(std::vector<P>& q, int steps, double t) {
+  const int m = static_cast<int>(q.size()) - 1;
+  for (int r = 1; r <= steps; ++r)
+    for (int i = 0; i <= m - r; ++i) q[i] = lerp(q[i], q[i + 1], t);
+}
+
+// d[0..k] of the polynomial Bézier with poles q (any point type).
+template <class P>
+std::vector<P> polynomial_derivatives(std::vector<P> q, int k, double t) {
+  const int n = static_cast<int>(q.size()) - 1;
+  std::vector<P> d(static_cast<std::size_t>(k) + 1, P{});
+  const int kk = std::min(k, n);
+  // Down to level n - kk: kk + 1 points left, whose differences give the derivatives.
+  de_casteljau_steps(q, n - kk, t);
+  q.resize(static_cast<std::size_t>(kk) + 1);
+  double falling = 1.0;  // n (n-1) ... (n-j+1)
+  for (int j = 0; j <= kk; ++j) {
+    std::vector<P> r(q.begin(), q.begin() + (kk - j + 1));
+    de_casteljau_steps(r, kk - j, t);
+    d[j] = falling * r[0];
+    falling *= (n - j);
+    for (int i = 0; i < kk - j; ++i) q[i] = q[i + 1] - q[i];  // forward difference
+  }
+  return d;
+}
+
+}  // namespace
+
+template <int D>
+Bezier<D>::Bezier(std::vector<Vec<D>> poles, std::vector<double> weights)
+    : poles_(std::move(poles)), weights_(std::move(weights)) {
+  check_points(poles_, 2, "poles");
+  check_weights(weights_, poles_.size());
+}
+
+template <int D>
+std::vector<Vec<D + 1>> Bezier<D>::homogeneous() const {
+  std::vector<Vec<D + 1>> h(poles_.size());
+  for (std::size_t i = 0; i < poles_.size(); ++i)
+    h[i] = lift<D>(poles_[i], weight(static_cast<int>(i)));
+  return h;
+}
+
+template <int D>
+Bezier<D> Bezier<D>::from_homogeneous(const std::vector<Vec<D + 1>>& h) {
+  std::vector<Vec<D>> p(h.size());
+  std::vector<double> w(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    w[i] = h[i][D];
+    if (!(w[i] > 0))
+      throw Error(fmt_index("weights", i) + " = " + fmt_number(w[i]) + " must be finite and > 0");
+    p[i] = project<D>(h[i]);
+  }
+  return Bezier(std::move(p), std::move(w));
+}
+
+template <int D>
+Vec<D> Bezier<D>::evaluate(double t, Extrapolation policy) const {
+  t = apply_extrapolation(t, 0.0, 1.0, policy);
+  if (!is_rational()) {
+    std::vector<Vec<D>> q = poles_;
+    de_casteljau_steps(q, degree(), t);
+    return q[0];
+  }
+  std::vector<Vec<D + 1>> q = homogeneous();
+  de_casteljau_steps(q, degree(), t);
+  return project<D>(q[0]);
+}
+
+namespace {
+
+// sum_i C(n,i) t^i (1-t)^(n-i) q[i] by nested multiplication (Farin, "Curves and Surfaces
+// for CAGD", 5th ed., §5.4): in s = t/(1-t) scaled by (1-t)^n for t <= 1/2, and mirrored
+// in (1-t)/t for t > 1/2, so that the ratio never exceeds 1.
+template <class P>
+P bernstein_horner(const std::vector<P>& q, double t) {
+  const int n = static_cast<int>(q.size()) - 1;
+  const bool mirrored = t > 0.5;
+  const double u = mirrored ? 1.0 - t : t;  // the small one
+  const double v = 1.0 - u;
+  const double s = u / v;
+  auto pole = [&](int i) -> const P& { return mirrored ? q[n - i] : q[i]; };
+  // Horner from the highest power down; C(n, i) = C(n, i + 1) (i + 1) / (n - i).
+  P sum = pole(n);
+  double c = 1.0;
+  for (int i = n - 1; i >= 0; --i) {
+    c = c * (i + 1) / (n - i);
+    sum = sum * s + c * pole(i);
+  }
+  return sum * std::pow(v, n);
+}
+
+}  // namespace
+
+template <int D>
+Vec<D> Bezier<D>::evaluate_bernstein(double t, Extrapolation policy) const {
+  t = apply_extrapolation(t, 0.0, 1.0, policy);
+  if (!is_rational()) return bernstein_horner(poles_, t);
+  return project<D>(bernstein_horner(homogeneous(), t));
+}
+
+template <int D>
+std::vector<Vec<D>> Bezier<D>::derivatives(double t, int k, Extrapolation policy) const {
+  if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
+  t = apply_extrapolation(t, 0.0, 1.0, policy);
+  if (!is_rational()) return polynomial_derivatives(poles_, k, t);
+  return rational_derivatives<D>(polynomial_derivatives(homogeneous(), k, t));
+}
+
+template <int D>
+Bezier<D> Bezier<D>::hodograph() const {
+  if (is_rational())
+    throw Error("hodograph: the derivative of a rational Bezier curve is not a Bezier curve "
+                "of the same degree; use derivatives(t, k)");
+  const int n = degree();
+  if (n == 1) {
+    // A constant derivative: a degenerate Bézier of degree 1 with equal poles.
+    const Vec<D> d = poles_[1] - poles_[0];
+    return Bezier({d, d});
+  }
+  std::vector<Vec<D>> h(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) h[i] = static_cast<double>(n) * (poles_[i + 1] - poles_[i]);
+  return Bezier(std::move(h));
+}
+
+template class Bezier<2>;
+template class Bezier<3>;
+
+}  // namespace castel

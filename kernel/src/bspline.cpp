@@ -1,0 +1,254 @@
+#include "castel/bspline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "castel/error.hpp"
+#include "castel/format.hpp"
+#include "castel/parametrization.hpp"
+#include "castel/rational.hpp"
+
+namespace castel {
+
+namespace {
+
+std::string knot(std::size_t i) { return fmt_index("knots", i); }
+
+void check_knots(int p, const std::vector<double>& u, std::size_t pole_count) {
+  const std::size_t expected = pole_count + static_cast<std::size_t>(p) + 1;
+  if (u.size() != expected)
+    throw Error("knots: " + std::to_string(expected) + " are needed (poles " +
+                std::to_string(pole_count) + " + degree " + std::to_string(p) + " + 1), got " +
+                std::to_string(u.size()));
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (!std::isfinite(u[i])) throw Error(knot(i) + " is " + fmt_number(u[i]));
+    if (i > 0 && u[i] < u[i - 1])
+      throw Error("knots must be non-decreasing: " + knot(i) + " = " + fmt_number(u[i]) + " < " +
+                  knot(i - 1) + " = " + fmt_number(u[i - 1]));
+  }
+  const std::size_t first = static_cast<std::size_t>(p), last = pole_count;
+  if (!(u[last] > u[first]))
+    throw Error("knots: the domain [" + knot(first) + ", " + knot(last) + "] = [" +
+                fmt_number(u[first]) + ", " + fmt_number(u[last]) + "] is empty");
+  // Multiplicities: at most p inside the domain (a curve that stays connected), at most
+  // p + 1 at the ends.
+  for (std::size_t i = 0; i < u.size();) {
+    std::size_t j = i;
+    while (j + 1 < u.size() && u[j + 1] == u[i]) ++j;
+    const std::size_t mult = j - i + 1;
+    const bool interior = u[i] > u[first] && u[i] < u[last];
+    const std::size_t limit = static_cast<std::size_t>(p) + (interior ? 0 : 1);
+    if (mult > limit)
+      throw Error(knot(i) + " = " + fmt_number(u[i]) + " has multiplicity " +
+                  std::to_string(mult) + ", more than " + std::to_string(limit) + " for degree " +
+                  std::to_string(p) + (interior ? " inside the domain" : " at an end"));
+    i = j + 1;
+  }
+}
+
+void check_weights(const std::vector<double>& weights, std::size_t count) {
+  if (weights.empty()) return;
+  if (weights.size() != count)
+    throw Error("weights: " + std::to_string(count) + " are needed, one per pole, got " +
+                std::to_string(weights.size()));
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (!std::isfinite(weights[i]) || !(weights[i] > 0))
+      throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
+                  " must be finite and > 0");
+}
+
+template <int D>
+void check_periodic(int p, const std::vector<double>& u, const std::vector<Vec<D>>& poles,
+                    const std::vector<double>& weights) {
+  const std::size_t n = poles.size(), pp = static_cast<std::size_t>(p);
+  if (n < 2 * pp)
+    throw Error("poles: a periodic curve of degree " + std::to_string(p) + " needs at least " +
+                std::to_string(2 * pp) + " poles (stored unwrapped), got " + std::to_string(n));
+  const std::size_t m = n - pp;  // distinct poles
+  for (std::size_t i = 0; i < pp; ++i) {
+    if (!(poles[m + i] == poles[i]))
+      throw Error("poles: a periodic curve repeats its first degree poles at its end: " +
+                  fmt_index("poles", m + i) + " differs from " + fmt_index("poles", i));
+    if (!weights.empty() && weights[m + i] != weights[i])
+      throw Error("weights: a periodic curve repeats its first degree weights at its end: " +
+                  fmt_index("weights", m + i) + " differs from " + fmt_index("weights", i));
+  }
+  const double period = u[n] - u[pp];
+  for (std::size_t i = 0; i + m < u.size(); ++i) {
+    const double gap = (u[i + m] - u[i]) - period;
+    if (std::fabs(gap) > 1e-12 * std::max(1.0, std::fabs(period)))
+      throw Error("knots: a periodic curve repeats its knot intervals with period " +
+                  fmt_number(period) + ", but " + knot(i + m) + " - " + knot(i) + " = " +
+                  fmt_number(u[i + m] - u[i]));
+  }
+}
+
+}  // namespace
+
+template <int D>
+BSpline<D>::BSpline(int degree, std::vector<double> knots, std::vector<Vec<D>> poles,
+                    std::vector<double> weights, bool periodic)
+    : degree_(degree),
+      knots_(std::move(knots)),
+      poles_(std::move(poles)),
+      weights_(std::move(weights)),
+      periodic_(periodic) {
+  if (degree_ < 1) throw Error("degree = " + std::to_string(degree_) + " must be >= 1");
+  check_points(poles_, static_cast<std::size_t>(degree_) + 1, "poles");
+  check_knots(degree_, knots_, poles_.size());
+  check_weights(weights_, poles_.size());
+  if (periodic_) check_periodic(degree_, knots_, poles_, weights_);
+}
+
+template <int D>
+Domain BSpline<D>::domain() const {
+  return {knots_[static_cast<std::size_t>(degree_)], knots_[poles_.size()]};
+}
+
+template <int D>
+int BSpline<D>::find_span(double t, Side side) const {
+  const int p = degree_, n = pole_count();
+  // Spans of non-zero length only: [knots[p], knots[n]] is split at distinct knots.
+  if (side == Side::right) {
+    if (t >= knots_[n]) {  // the last non-empty span, closed at the right end
+      int i = n - 1;
+      while (i > p && knots_[i] == knots_[i + 1]) --i;
+      return i;
+    }
+    if (t < knots_[p]) return p;
+    // The last i in [p, n-1] with knots[i] <= t.
+    auto it = std::upper_bound(knots_.begin() + p, knots_.begin() + n, t);
+    return static_cast<int>(it - knots_.begin()) - 1;
+  }
+  if (t <= knots_[p]) {  // the first non-empty span, closed at the left end
+    int i = p;
+    while (i < n - 1 && knots_[i] == knots_[i + 1]) ++i;
+    return i;
+  }
+  if (t > knots_[n]) return n - 1;
+  // The first i in [p, n-1] with t <= knots[i+1].
+  auto it = std::lower_bound(knots_.begin() + p + 1, knots_.begin() + n + 1, t);
+  return static_cast<int>(it - knots_.begin()) - 1;
+}
+
+template <int D>
+double BSpline<D>::wrap(double t) const {
+  const Domain dom = domain();
+  if (t >= dom.first && t <= dom.last) return t;
+  const double period = dom.length();
+  double r = std::fmod(t - dom.first, period);
+  if (r < 0) r += period;
+  return dom.first + r;
+}
+
+std::vector<std::vector<double>> basis_function_derivatives(int span, double t, int p, int k,
+                                                            const std::vector<double>& u) {
+  // The NURBS Book, A2.3: ndu holds the basis functions (upper triangle) and the knot
+  // differences (lower triangle).
+  const auto P = static_cast<std::size_t>(p);
+  const auto i = static_cast<std::size_t>(span);
+  std::vector<std::vector<double>> ndu(P + 1, std::vector<double>(P + 1, 0.0));
+  std::vector<double> left(P + 1), right(P + 1);
+  ndu[0][0] = 1.0;
+  for (std::size_t j = 1; j <= P; ++j) {
+    left[j] = t - u[i + 1 - j];
+    right[j] = u[i + j] - t;
+    double saved = 0.0;
+    for (std::size_t r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+  const auto K = static_cast<std::size_t>(k);
+  std::vector<std::vector<double>> ders(K + 1, std::vector<double>(P + 1, 0.0));
+  for (std::size_t j = 0; j <= P; ++j) ders[0][j] = ndu[j][P];
+  const std::size_t kmax = std::min(K, P);
+  std::vector<std::vector<double>> a(2, std::vector<double>(P + 1, 0.0));
+  for (int r = 0; r <= p; ++r) {
+    std::size_t s1 = 0, s2 = 1;
+    a[0][0] = 1.0;
+    for (int kk = 1; kk <= static_cast<int>(kmax); ++kk) {
+      double d = 0.0;
+      const int rk = r - kk, pk = p - kk;
+      if (r >= kk) {
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        d = a[s2][0] * ndu[rk][pk];
+      }
+      const int j1 = rk >= -1 ? 1 : -rk;
+      const int j2 = (r - 1 <= pk) ? kk - 1 : p - r;
+      for (int j = j1; j <= j2; ++j) {
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        d += a[s2][j] * ndu[rk + j][pk];
+      }
+      if (r <= pk) {
+        a[s2][kk] = -a[s1][kk - 1] / ndu[pk + 1][r];
+        d += a[s2][kk] * ndu[r][pk];
+      }
+      ders[kk][r] = d;
+      std::swap(s1, s2);
+    }
+  }
+  double factor = p;
+  for (std::size_t kk = 1; kk <= kmax; ++kk) {
+    for (std::size_t j = 0; j <= P; ++j) ders[kk][j] *= factor;
+    factor *= static_cast<double>(p - static_cast<int>(kk));
+  }
+  return ders;
+}
+
+template <int D>
+std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation policy,
+                                            Side side) const {
+  if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
+  const Domain dom = domain();
+  if (periodic_) {
+    if (!std::isfinite(t)) throw Error("t is " + fmt_number(t));
+    t = wrap(t);
+  } else {
+    t = apply_extrapolation(t, dom.first, dom.last, policy);
+  }
+  const int span = find_span(t, side);
+  const auto basis = basis_function_derivatives(span, t, degree_, k, knots_);
+  const std::size_t first = static_cast<std::size_t>(span - degree_);
+  const auto K = static_cast<std::size_t>(k);
+  if (!is_rational()) {
+    std::vector<Vec<D>> d(K + 1);
+    for (std::size_t j = 0; j <= K; ++j)
+      for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
+        d[j] += basis[j][r] * poles_[first + r];
+    return d;
+  }
+  std::vector<Vec<D + 1>> h(K + 1);
+  for (std::size_t j = 0; j <= K; ++j)
+    for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
+      h[j] += basis[j][r] * lift<D>(poles_[first + r], weights_[first + r]);
+  return rational_derivatives<D>(h);
+}
+
+template <int D>
+Vec<D> BSpline<D>::evaluate(double t, Extrapolation policy, Side side) const {
+  return derivatives(t, 0, policy, side)[0];
+}
+
+template <int D>
+std::vector<std::pair<double, int>> BSpline<D>::interior_knots() const {
+  std::vector<std::pair<double, int>> out;
+  const Domain dom = domain();
+  for (std::size_t i = 0; i < knots_.size();) {
+    std::size_t j = i;
+    while (j + 1 < knots_.size() && knots_[j + 1] == knots_[i]) ++j;
+    if (knots_[i] > dom.first && knots_[i] < dom.last)
+      out.emplace_back(knots_[i], static_cast<int>(j - i + 1));
+    i = j + 1;
+  }
+  return out;
+}
+
+template class BSpline<2>;
+template class BSpline<3>;
+
+}  // namespace castel

@@ -1,0 +1,15 @@
+// The castel subcommands: each registers its options on the app and runs when chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace castel::cli {
+
+/// A registered subcommand's action, run after parsing.
+using Action = std::function<int()>;
+
+Action add_info(CLI::App& app);
+Action add_eval(CLI::App& app);
+
+}  // namespace castel::cli
