@@ -11,3 +11,15 @@ foreach(src ${CASTEL_TEST_SOURCES})
                              CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
 endforeach()
+
+# The command-line tests run the castel binary itself.
+if(TARGET castel AND TARGET test_cli)
+  find_package(nlohmann_json 3 REQUIRED)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli_tmp/.json)
+  target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli PRIVATE CASTEL_CLI="$<TARGET_FILE:castel>"
+                             CASTEL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_tmp")
+  add_dependencies(test_cli castel)
+elseif(TARGET test_cli)
+  set_tests_properties(test_cli PROPERTIES DISABLED TRUE)
+endif()

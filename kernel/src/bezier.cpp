@@ -110,6 +110,8 @@ Bezier<D> Bezier<D>::from_homogeneous(const std::vector<Vec<D + 1>>& h) {
 template <int D>
 Vec<D> Bezier<D>::evaluate(double t, Extrapolation policy) const {
   t = apply_extrapolation(t, 0.0, 1.0, policy);
+  if (t == 0.0) return poles_.front();  // end point interpolation, exactly
+  if (t == 1.0) return poles_.back();
   if (!is_rational()) {
     std::vector<Vec<D>> q = poles_;
     de_casteljau_steps(q, degree(), t);
@@ -148,6 +150,8 @@ P bernstein_horner(const std::vector<P>& q, double t) {
 template <int D>
 Vec<D> Bezier<D>::evaluate_bernstein(double t, Extrapolation policy) const {
   t = apply_extrapolation(t, 0.0, 1.0, policy);
+  if (t == 0.0) return poles_.front();
+  if (t == 1.0) return poles_.back();
   if (!is_rational()) return bernstein_horner(poles_, t);
   return project<D>(bernstein_horner(homogeneous(), t));
 }

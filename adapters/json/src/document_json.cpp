@@ -301,11 +301,11 @@ Document read_document(const std::string& text, const std::string& source) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message names the byte, line and column.
+  } catch (const json::exception& e) {
+    // nlohmann's message names the byte, line and column; drop its "[json.exception...]" tag.
     std::string what = e.what();
-    const auto colon = what.find("parse error");
-    throw Error(source + ": malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+    const auto tag_end = what.find("] ");
+    throw Error(source + ": malformed JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
   }
   try {
     return read_root(root);

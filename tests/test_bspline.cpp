@@ -1,0 +1,139 @@
+#define BOOST_TEST_MODULE bspline
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <random>
+
+#include "castel/bezier.hpp"
+#include "castel/bspline.hpp"
+#include "castel/error.hpp"
+#include "castel/polyline.hpp"
+
+using namespace castel;
+
+namespace {
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+// The NURBS Book, Ex. 2.3 (pp. 68-72), as recomputed in ../shared/notes/peers.md R1:
+// p = 2, U = {0,0,0,1,2,3,4,4,5,5,5}, u = 5/2: span 4, N = [1/8, 3/4, 1/8],
+// N' = [-1/2, 0, 1/2], N'' = [1, -2, 1].
+BOOST_AUTO_TEST_CASE(nurbs_book_example_2_3) {
+  const std::vector<double> u{0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5};
+  std::vector<Vec2> poles(8);
+  const BSpline<2> c(2, u, poles);
+  BOOST_TEST(c.find_span(2.5) == 4);
+  const auto n = basis_function_derivatives(4, 2.5, 2, 2, u);
+  const double expected[3][3] = {{0.125, 0.75, 0.125}, {-0.5, 0, 0.5}, {1, -2, 1}};
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j) BOOST_TEST(n[k][j] == expected[k][j], boost::test_tools::tolerance(1e-15));
+  const auto knots = c.interior_knots();
+  BOOST_TEST(knots.size() == 4u);
+  BOOST_TEST(knots[3].first == 4.0);
+  BOOST_TEST(knots[3].second == 2);
+}
+
+// ../shared/notes/peers.md R2 (geomdl test_evaluate.py): p = 2, U = {0,0,0,1,1,1},
+// P = (1,1,0), (2,1,-1), (2,2,0): C(1/4) = (23/16, 17/16, -3/8), C(1/2) = (7/4, 5/4, -1/2).
+BOOST_AUTO_TEST_CASE(quadratic_bezier_as_bspline) {
+  const std::vector<Vec3> p{{{1, 1, 0}}, {{2, 1, -1}}, {{2, 2, 0}}};
+  const BSpline<3> c(2, {0, 0, 0, 1, 1, 1}, p);
+  const Bezier<3> b(p);
+  BOOST_TEST(norm(c.evaluate(0.25) - Vec3{{23.0 / 16, 17.0 / 16, -3.0 / 8}}) <= 1e-15);
+  BOOST_TEST(norm(c.evaluate(0.5) - Vec3{{7.0 / 4, 5.0 / 4, -0.5}}) <= 1e-15);
+  BOOST_TEST(norm(c.evaluate(0.75) - Vec3{{31.0 / 16, 25.0 / 16, -3.0 / 8}}) <= 1e-15);
+  BOOST_TEST(norm(c.evaluate(1.0) - Vec3{{2, 2, 0}}) == 0.0);
+  // Weights all 1: the same curve.
+  const BSpline<3> w(2, {0, 0, 0, 1, 1, 1}, p, {1, 1, 1});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> t01(0, 1);
+  for (int i = 0; i < 50; ++i) {
+    const double t = t01(rng);
+    const auto dc = c.derivatives(t, 3), dw = w.derivatives(t, 3), db = b.derivatives(t, 3);
+    for (int k = 0; k <= 3; ++k) {
+      BOOST_TEST(norm(dc[k] - db[k]) <= 1e-13);
+      BOOST_TEST(norm(dw[k] - db[k]) <= 1e-13);
+    }
+  }
+}
+
+// One-sided limits at a knot of a polyline: the left and right derivatives are the
+// slopes of the two segments.
+BOOST_AUTO_TEST_CASE(one_sided_derivatives_at_a_knot) {
+  const auto p = polyline<2>({{{0, 0}}, {{1, 1}}, {{3, 1}}}, std::vector<double>{0, 1, 2});
+  const auto left = p.derivatives(1.0, 1, Extrapolation::error, Side::left);
+  const auto right = p.derivatives(1.0, 1, Extrapolation::error, Side::right);
+  BOOST_TEST(norm(left[0] - Vec2{{1, 1}}) == 0.0);
+  BOOST_TEST(norm(right[0] - Vec2{{1, 1}}) == 0.0);
+  BOOST_TEST(norm(left[1] - Vec2{{1, 1}}) <= 1e-15);
+  BOOST_TEST(norm(right[1] - Vec2{{2, 0}}) <= 1e-15);
+  // Ends: the one non-empty span is used from either side.
+  BOOST_TEST(norm(p.derivatives(0.0, 1, Extrapolation::error, Side::left)[1] - Vec2{{1, 1}}) <= 1e-15);
+  BOOST_TEST(norm(p.derivatives(2.0, 1, Extrapolation::error, Side::right)[1] - Vec2{{2, 0}}) <= 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(polyline_interpolates_with_chord_length) {
+  const std::vector<Vec3> pts{{{0, 0, 0}}, {{3, 4, 0}}, {{3, 4, 12}}};
+  const auto p = polyline(pts);
+  BOOST_TEST(p.degree() == 1);
+  BOOST_TEST(p.domain().first == 0.0);
+  BOOST_TEST(p.domain().last == 17.0);  // 5 + 12
+  BOOST_TEST(norm(p.evaluate(5.0) - pts[1]) == 0.0);
+  BOOST_TEST(norm(p.evaluate(17.0) - pts[2]) == 0.0);
+  BOOST_TEST(norm(p.evaluate(2.5) - Vec3{{1.5, 2, 0}}) <= 1e-15);
+  // Chord length makes the speed 1 everywhere.
+  for (double t : {0.5, 4.0, 7.0, 16.0}) BOOST_TEST(std::fabs(norm(p.derivatives(t, 1)[1]) - 1.0) <= 1e-15);
+  const auto u = polyline(pts, Parametrization::uniform);
+  BOOST_TEST(u.domain().last == 2.0);
+  BOOST_TEST(message_of([] { polyline<2>({{{0, 0}}, {{0, 0}}, {{1, 1}}}); }) ==
+             "points[1] coincides with points[0]: chord parametrization needs distinct consecutive points");
+}
+
+BOOST_AUTO_TEST_CASE(periodic_curves_wrap) {
+  // A uniform periodic quadratic over 4 distinct poles, stored unwrapped (6 poles).
+  const std::vector<Vec2> d{{{0, 0}}, {{1, 0}}, {{1, 1}}, {{0, 1}}};
+  std::vector<Vec2> p(d.begin(), d.end());
+  p.push_back(d[0]);
+  p.push_back(d[1]);
+  std::vector<double> u;
+  for (int i = 0; i <= 8; ++i) u.push_back(i);
+  const BSpline<2> c(2, u, p, {}, true);
+  const Domain dom = c.domain();
+  BOOST_TEST(dom.first == 2.0);
+  BOOST_TEST(dom.last == 6.0);
+  BOOST_TEST(norm(c.evaluate(dom.first) - c.evaluate(dom.last)) <= 1e-15);
+  BOOST_TEST(norm(c.evaluate(2.3) - c.evaluate(6.3)) <= 1e-15);
+  BOOST_TEST(norm(c.evaluate(2.3) - c.evaluate(-1.7)) <= 1e-14);
+  // C1 across the seam of a periodic quadratic.
+  const auto l = c.derivatives(6.0, 1, Extrapolation::error, Side::left);
+  const auto r = c.derivatives(2.0, 1, Extrapolation::error, Side::right);
+  BOOST_TEST(norm(l[1] - r[1]) <= 1e-14);
+  auto bad = p;
+  bad[5] = {{9, 9}};
+  BOOST_TEST(message_of([&] { BSpline<2>(2, u, bad, {}, true); }) ==
+             "poles: a periodic curve repeats its first degree poles at its end: poles[5] differs from poles[1]");
+}
+
+BOOST_AUTO_TEST_CASE(validation_names_the_fault) {
+  const std::vector<Vec2> p5(5);
+  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, 0.4, 0.3, 1, 1, 1}, p5); }) ==
+             "knots must be non-decreasing: knots[5] = 0.3 < knots[4] = 0.4");
+  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, 1, 1, 1, 1}, p5); }) ==
+             "knots: 9 are needed (poles 5 + degree 3 + 1), got 8");
+  BOOST_TEST(message_of([&] { BSpline<2>(0, {0, 1}, std::vector<Vec2>(1)); }) == "degree = 0 must be >= 1");
+  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, p5, {1, 1, -1, 1, 1}); }) ==
+             "weights[2] = -1 must be finite and > 0");
+  BOOST_TEST(message_of([&] { BSpline<2>(2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1}, std::vector<Vec2>(6)); }) ==
+             "knots[3] = 0.5 has multiplicity 3, more than 2 for degree 2 inside the domain");
+  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, std::nan(""), 1, 1, 1, 1}, p5); }) == "knots[4] is NaN");
+  const BSpline<2> ok(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, p5);
+  BOOST_TEST(message_of([&] { ok.evaluate(1.5); }) ==
+             "t = 1.5 is outside the domain [0, 1] (extrapolation policy: error)");
+  BOOST_TEST(message_of([&] { ok.evaluate(std::nan("")); }) == "t is NaN");
+}
