@@ -23,3 +23,10 @@ if(TARGET castel AND TARGET test_cli)
 elseif(TARGET test_cli)
   set_tests_properties(test_cli PROPERTIES DISABLED TRUE)
 endif()
+
+# find_package(castel) from an installed tree, as another project would use it.
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
