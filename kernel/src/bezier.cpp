@@ -5,7 +5,7 @@
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
-#include "castel/parametrization.hpp"
+#include "castel/validation.hpp"
 #include "castel/rational.hpp"
 
 namespace castel {
@@ -37,17 +37,6 @@ std::vector<double> bernstein_basis(int n, double t) {
 }
 
 namespace {
-
-void check_weights(const std::vector<double>& weights, std::size_t count) {
-  if (weights.empty()) return;
-  if (weights.size() != count)
-    throw Error("weights: " + std::to_string(count) + " are needed, one per pole, got " +
-                std::to_string(weights.size()));
-  for (std::size_t i = 0; i < weights.size(); ++i)
-    if (!std::isfinite(weights[i]) || !(weights[i] > 0))
-      throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
-                  " must be finite and > 0");
-}
 
 // In-place de Casteljau on points q[0..m], `steps` levels: q[0..m-steps] holds the result.
 template <class P>

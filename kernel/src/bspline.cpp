@@ -6,7 +6,7 @@
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
-#include "castel/parametrization.hpp"
+#include "castel/validation.hpp"
 #include "castel/rational.hpp"
 
 namespace castel {
@@ -45,17 +45,6 @@ void check_knots(int p, const std::vector<double>& u, std::size_t pole_count) {
                   std::to_string(p) + (interior ? " inside the domain" : " at an end"));
     i = j + 1;
   }
-}
-
-void check_weights(const std::vector<double>& weights, std::size_t count) {
-  if (weights.empty()) return;
-  if (weights.size() != count)
-    throw Error("weights: " + std::to_string(count) + " are needed, one per pole, got " +
-                std::to_string(weights.size()));
-  for (std::size_t i = 0; i < weights.size(); ++i)
-    if (!std::isfinite(weights[i]) || !(weights[i] > 0))
-      throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
-                  " must be finite and > 0");
 }
 
 template <int D>

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "castel/validation.hpp"
 #include "castel/vec.hpp"
 
 namespace castel {
@@ -19,14 +20,5 @@ const char* to_string(Parametrization p);
 /// centripetal need distinct consecutive points: a repeated point is an error naming it.
 template <int D>
 std::vector<double> parametrize(const std::vector<Vec<D>>& points, Parametrization p);
-
-/// Checks user-given parameters: one per point, finite and strictly increasing.
-/// `what` names them in messages (`params`).
-void check_parameters(const std::vector<double>& params, std::size_t point_count,
-                      const char* what = "params");
-
-/// Checks points: at least `min_count`, all coordinates finite. `what` names them.
-template <int D>
-void check_points(const std::vector<Vec<D>>& points, std::size_t min_count, const char* what);
 
 }  // namespace castel

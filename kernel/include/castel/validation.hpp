@@ -1,0 +1,24 @@
+// Checks of user input shared by every construction; each message starts with the name of
+// the argument and the index at fault (error.hpp).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "castel/vec.hpp"
+
+namespace castel {
+
+/// Checks user-given parameters: one per point, finite and strictly increasing.
+/// `what` names them in messages (`params`).
+void check_parameters(const std::vector<double>& params, std::size_t point_count,
+                      const char* what = "params");
+
+/// Checks points: at least `min_count`, all coordinates finite. `what` names them.
+template <int D>
+void check_points(const std::vector<Vec<D>>& points, std::size_t min_count, const char* what);
+
+/// Checks weights: none (a polynomial curve), or one finite weight > 0 per pole.
+void check_weights(const std::vector<double>& weights, std::size_t pole_count);
+
+}  // namespace castel

@@ -1,0 +1,51 @@
+#include "castel/validation.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "castel/error.hpp"
+#include "castel/format.hpp"
+
+namespace castel {
+
+void check_parameters(const std::vector<double>& params, std::size_t point_count,
+                      const char* what) {
+  if (params.size() != point_count)
+    throw Error(std::string(what) + ": " + std::to_string(point_count) +
+                " values are needed, one per point, got " + std::to_string(params.size()));
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    if (!std::isfinite(params[i])) throw Error(fmt_index(what, i) + " is " + fmt_number(params[i]));
+    if (i > 0 && !(params[i] > params[i - 1]))
+      throw Error(std::string(what) + " must be strictly increasing: " + fmt_index(what, i) +
+                  " = " + fmt_number(params[i]) + " <= " + fmt_index(what, i - 1) + " = " +
+                  fmt_number(params[i - 1]));
+  }
+}
+
+template <int D>
+void check_points(const std::vector<Vec<D>>& points, std::size_t min_count, const char* what) {
+  if (points.size() < min_count)
+    throw Error(std::string(what) + ": at least " + std::to_string(min_count) +
+                " are needed, got " + std::to_string(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int j = 0; j < D; ++j)
+      if (!std::isfinite(points[i][j]))
+        throw Error(fmt_index(what, i) + "[" + std::to_string(j) + "] is " +
+                    fmt_number(points[i][j]));
+}
+
+void check_weights(const std::vector<double>& weights, std::size_t count) {
+  if (weights.empty()) return;
+  if (weights.size() != count)
+    throw Error("weights: " + std::to_string(count) + " are needed, one per pole, got " +
+                std::to_string(weights.size()));
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (!std::isfinite(weights[i]) || !(weights[i] > 0))
+      throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
+                  " must be finite and > 0");
+}
+
+template void check_points<2>(const std::vector<Vec<2>>&, std::size_t, const char*);
+template void check_points<3>(const std::vector<Vec<3>>&, std::size_t, const char*);
+
+}  // namespace castel
