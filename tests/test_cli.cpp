@@ -103,6 +103,9 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message) {
   const Run step = castel("info " + std::string(CASTEL_SOURCE_DIR) + "/data/none.stp");
   BOOST_TEST(step.code == 2);
   BOOST_TEST(step.err.find("OCCT adapter") != std::string::npos, step.err);
+  const Run nan_t = castel("eval " + sample + " --at 0.5,nan --curve hood");
+  BOOST_TEST(nan_t.code == 2);
+  BOOST_TEST(nan_t.err == "castel: error: curve hood: --at[1]: t is NaN\n");
   const Run unknown = castel("eval " + sample + " --n 2 --curve nosuch");
   BOOST_TEST(unknown.code == 2);
   BOOST_TEST(unknown.err == "castel: error: no curve is named 'nosuch'\n");
