@@ -14,6 +14,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CASTEL_BUILD_TESTS "Build the Boost.Test suites" ON)
 option(CASTEL_BUILD_CLI "Build the castel command-line tool" ON)
 option(CASTEL_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
+option(CASTEL_WITH_CGAL "Build the CGAL exact-reference adapter" ON)
+option(CASTEL_WITH_OCCT "Build the OpenCASCADE adapter" ON)
 
 # Warnings for project code only; third-party headers come in as SYSTEM.
 add_library(castel_warnings INTERFACE)
@@ -24,6 +26,12 @@ include(GNUInstallDirs)
 
 add_subdirectory(kernel)
 add_subdirectory(adapters/json)
+if(CASTEL_WITH_CGAL)
+  add_subdirectory(adapters/cgal)
+endif()
+if(CASTEL_WITH_OCCT)
+  add_subdirectory(adapters/occt)
+endif()
 if(CASTEL_BUILD_CLI)
   add_subdirectory(plugins/cli)
 endif()
@@ -32,7 +40,7 @@ if(CASTEL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# find_package(castel) for other projects: castel::kernel, castel::json.
+# find_package(castel) for other projects: castel::kernel, castel::json, castel::occt, castel::cgal.
 include(CMakePackageConfigHelpers)
 install(TARGETS castel_warnings EXPORT castelTargets)
 install(EXPORT castelTargets NAMESPACE castel:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castel)

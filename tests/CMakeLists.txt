@@ -4,7 +4,19 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 file(GLOB CASTEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${CASTEL_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^test_cgal_" AND NOT TARGET castel_cgal)
+    continue()  # CASTEL_WITH_CGAL is off
+  endif()
+  if(name MATCHES "^test_occt_" AND NOT TARGET castel_occt)
+    continue()  # CASTEL_WITH_OCCT is off
+  endif()
   add_executable(${name} ${src})
+  if(name MATCHES "^test_cgal_")
+    target_link_libraries(${name} PRIVATE castel::cgal)
+  endif()
+  if(name MATCHES "^test_occt_")
+    target_link_libraries(${name} PRIVATE castel::occt)
+  endif()
   target_link_libraries(${name} PRIVATE castel::kernel castel::json Boost::unit_test_framework
                         castel_warnings)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
