@@ -23,6 +23,7 @@ target_compile_options(castel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
                        -Wno-sign-conversion $<$<BOOL:${CASTEL_WARNINGS_AS_ERRORS}>:-Werror>)
 
 include(GNUInstallDirs)
+include(cmake/castel_library.cmake)
 
 add_subdirectory(kernel)
 add_subdirectory(adapters/json)

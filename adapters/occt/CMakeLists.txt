@@ -4,19 +4,9 @@
 find_package(OpenCASCADE 7.6.3 REQUIRED COMPONENTS FoundationClasses ModelingData
              ModelingAlgorithms Visualization ApplicationFramework DataExchange)
 file(GLOB CASTEL_OCCT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(castel_occt ${CASTEL_OCCT_SOURCES})
-add_library(castel::occt ALIAS castel_occt)
-set_target_properties(castel_occt PROPERTIES EXPORT_NAME occt OUTPUT_NAME castel_occt
-                                             POSITION_INDEPENDENT_CODE ON)
-target_include_directories(castel_occt PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+castel_add_library(occt ${CASTEL_OCCT_SOURCES})
 # The public header includes OCCT headers: SYSTEM, so that their warnings never count.
 target_include_directories(castel_occt SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 # Geom_* (TKG3d), Geom2d_* (TKG2d), gp/TColgp (TKMath), Standard_Failure (TKernel).
-target_link_libraries(castel_occt PUBLIC castel::kernel TKernel TKMath TKG2d TKG3d
-                      PRIVATE $<BUILD_INTERFACE:castel_warnings>)
+target_link_libraries(castel_occt PUBLIC castel::kernel TKernel TKMath TKG2d TKG3d)
 
-install(TARGETS castel_occt EXPORT castelTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/castel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
