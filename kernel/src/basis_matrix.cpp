@@ -1,11 +1,11 @@
 #include "castel/basis_matrix.hpp"
 
-#include <cmath>
 #include <utility>
 #include <vector>
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
+#include "castel/validation.hpp"
 
 namespace castel {
 
@@ -22,11 +22,7 @@ Matrix4 scaled(const IntMatrix4& entries, int divisor) {
 
 template <int D>
 void check_geometry(const std::array<Vec<D>, 4>& geometry) {
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < static_cast<std::size_t>(D); ++j)
-      if (!std::isfinite(geometry[i][j]))
-        throw Error(fmt_index("geometry", i) + "[" + std::to_string(j) + "] is " +
-                    fmt_number(geometry[i][j]));
+  for (std::size_t i = 0; i < 4; ++i) check_finite(geometry[i], fmt_index("geometry", i));
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "castel/error.hpp"
-#include "castel/format.hpp"
 #include "castel/validation.hpp"
 #include "castel/rational.hpp"
 
@@ -85,14 +84,11 @@ std::vector<Vec<D + 1>> Bezier<D>::homogeneous() const {
 
 template <int D>
 Bezier<D> Bezier<D>::from_homogeneous(const std::vector<Vec<D + 1>>& h) {
-  std::vector<Vec<D>> p(h.size());
   std::vector<double> w(h.size());
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    w[i] = h[i][D];
-    if (!(w[i] > 0))
-      throw Error(fmt_index("weights", i) + " = " + fmt_number(w[i]) + " must be finite and > 0");
-    p[i] = project<D>(h[i]);
-  }
+  for (std::size_t i = 0; i < h.size(); ++i) w[i] = h[i][D];
+  check_weights(w, h.size());  // before dividing by them
+  std::vector<Vec<D>> p(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) p[i] = project<D>(h[i]);
   return Bezier(std::move(p), std::move(w));
 }
 

@@ -22,7 +22,7 @@ void check_knots(int p, const std::vector<double>& u, std::size_t pole_count) {
                 std::to_string(pole_count) + " + degree " + std::to_string(p) + " + 1), got " +
                 std::to_string(u.size()));
   for (std::size_t i = 0; i < u.size(); ++i) {
-    if (!std::isfinite(u[i])) throw Error(knot(i) + " is " + fmt_number(u[i]));
+    check_finite(u[i], knot(i));
     if (i > 0 && u[i] < u[i - 1])
       throw Error("knots must be non-decreasing: " + knot(i) + " = " + fmt_number(u[i]) + " < " +
                   knot(i - 1) + " = " + fmt_number(u[i - 1]));
@@ -195,7 +195,7 @@ std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation polic
   if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
   const Domain dom = domain();
   if (periodic_) {
-    if (!std::isfinite(t)) throw Error("t is " + fmt_number(t));
+    check_finite(t, "t");
     t = wrap(t);
   } else {
     t = apply_extrapolation(t, dom.first, dom.last, policy);

@@ -1,14 +1,14 @@
 #include "castel/extrapolation.hpp"
 
-#include <cmath>
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
+#include "castel/validation.hpp"
 
 namespace castel {
 
 double apply_extrapolation(double t, double a, double b, Extrapolation policy, const char* what) {
-  if (!std::isfinite(t)) throw Error(std::string(what) + " is " + fmt_number(t));
+  check_finite(t, what);
   if (t >= a && t <= b) return t;
   switch (policy) {
     case Extrapolation::clamp: return t < a ? a : b;

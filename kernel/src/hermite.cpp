@@ -1,33 +1,17 @@
 #include "castel/hermite.hpp"
 
-#include <cmath>
 #include <string>
 #include <utility>
 
 #include "castel/error.hpp"
-#include "castel/format.hpp"
+#include "castel/validation.hpp"
 
 namespace castel {
-
-namespace {
-
-void check_finite_parameter(double t, const char* what) {
-  if (!std::isfinite(t)) throw Error(std::string(what) + " is " + fmt_number(t));
-}
-
-template <int D>
-void check_finite_vector(const Vec<D>& v, const char* what) {
-  for (std::size_t j = 0; j < static_cast<std::size_t>(D); ++j)
-    if (!std::isfinite(v[j]))
-      throw Error(fmt_index(what, j) + " is " + fmt_number(v[j]));
-}
-
-}  // namespace
 
 std::array<double, 4> hermite_blending(double t) { return hermite_blending_derivatives(t, 0); }
 
 std::array<double, 4> hermite_blending_derivatives(double t, int order) {
-  check_finite_parameter(t, "t");
+  check_finite(t, "t");
   const double t2 = t * t, t3 = t2 * t;
   switch (order) {
     case 0: return {2 * t3 - 3 * t2 + 1, -2 * t3 + 3 * t2, t3 - 2 * t2 + t, t3 - t2};
@@ -43,10 +27,10 @@ std::array<double, 4> hermite_blending_derivatives(double t, int order) {
 template <int D>
 Bezier<D> hermite_segment(const Vec<D>& p0, const Vec<D>& p1, const Vec<D>& d0,
                           const Vec<D>& d1) {
-  check_finite_vector(p0, "p0");
-  check_finite_vector(p1, "p1");
-  check_finite_vector(d0, "d0");
-  check_finite_vector(d1, "d1");
+  check_finite(p0, "p0");
+  check_finite(p1, "p1");
+  check_finite(d0, "d0");
+  check_finite(d1, "d1");
   // A cubic Bézier curve has P'(0) = 3 (P1 - P0) and P'(1) = 3 (P3 - P2).
   return Bezier<D>({p0, p0 + d0 / 3.0, p1 - d1 / 3.0, p1});
 }

@@ -8,7 +8,7 @@
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
-#include "castel/parametrization.hpp"
+#include "castel/validation.hpp"
 
 namespace castel {
 
@@ -32,9 +32,7 @@ void check_interpolation_data(const std::vector<double>& nodes, const std::vecto
   if (values.size() != nodes.size())
     throw Error("values: " + std::to_string(nodes.size()) + " are needed, one per node, got " +
                 std::to_string(values.size()));
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    if (!std::isfinite(nodes[i]))
-      throw Error(fmt_index("nodes", i) + " is " + fmt_number(nodes[i]));
+  for (std::size_t i = 0; i < nodes.size(); ++i) check_finite(nodes[i], fmt_index("nodes", i));
   check_points(values, 2, "values");
   const std::vector<std::size_t> order = increasing_order(nodes);
   for (std::size_t s = 1; s < order.size(); ++s) {
@@ -43,10 +41,6 @@ void check_interpolation_data(const std::vector<double>& nodes, const std::vecto
       throw Error(fmt_index("nodes", later) + " = " + fmt_number(nodes[later]) + " duplicates " +
                   fmt_index("nodes", earlier) + ": interpolation nodes must be distinct");
   }
-}
-
-void check_parameter(double t) {
-  if (!std::isfinite(t)) throw Error("t is " + fmt_number(t));
 }
 
 template <int D>
@@ -252,7 +246,7 @@ static_assert(DifferentiableCurve<Lagrange<2>> && DifferentiableCurve<Lagrange<3
 
 template <int D>
 Vec<D> NewtonForm<D>::evaluate(double t) const {
-  check_parameter(t);
+  check_finite(t, "t");
   if (coefficients.empty() || coefficients.size() != nodes.size())
     throw Error("NewtonForm: " + std::to_string(nodes.size()) +
                 " nodes need as many coefficients, got " + std::to_string(coefficients.size()));
@@ -277,7 +271,7 @@ NewtonForm<D> newton_form(const std::vector<double>& nodes, const std::vector<Ve
 template <int D>
 Vec<D> neville(const std::vector<double>& nodes, const std::vector<Vec<D>>& values, double t) {
   check_interpolation_data(nodes, values);
-  check_parameter(t);
+  check_finite(t, "t");
   // After level m, p[i] interpolates at x_i, ..., x_{i+m}.
   std::vector<Vec<D>> p = values;
   const std::size_t n = nodes.size() - 1;

@@ -8,13 +8,22 @@
 
 namespace castel {
 
+void check_finite(double x, const std::string& what) {
+  if (!std::isfinite(x)) throw Error(what + " is " + fmt_number(x));
+}
+
+template <int D>
+void check_finite(const Vec<D>& p, const std::string& what) {
+  for (std::size_t j = 0; j < static_cast<std::size_t>(D); ++j) check_finite(p[j], fmt_index(what, j));
+}
+
 void check_parameters(const std::vector<double>& params, std::size_t point_count,
                       const char* what) {
   if (params.size() != point_count)
     throw Error(std::string(what) + ": " + std::to_string(point_count) +
                 " values are needed, one per point, got " + std::to_string(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i) {
-    if (!std::isfinite(params[i])) throw Error(fmt_index(what, i) + " is " + fmt_number(params[i]));
+    check_finite(params[i], fmt_index(what, i));
     if (i > 0 && !(params[i] > params[i - 1]))
       throw Error(std::string(what) + " must be strictly increasing: " + fmt_index(what, i) +
                   " = " + fmt_number(params[i]) + " <= " + fmt_index(what, i - 1) + " = " +
@@ -27,11 +36,7 @@ void check_points(const std::vector<Vec<D>>& points, std::size_t min_count, cons
   if (points.size() < min_count)
     throw Error(std::string(what) + ": at least " + std::to_string(min_count) +
                 " are needed, got " + std::to_string(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (int j = 0; j < D; ++j)
-      if (!std::isfinite(points[i][j]))
-        throw Error(fmt_index(what, i) + "[" + std::to_string(j) + "] is " +
-                    fmt_number(points[i][j]));
+  for (std::size_t i = 0; i < points.size(); ++i) check_finite(points[i], fmt_index(what, i));
 }
 
 void check_weights(const std::vector<double>& weights, std::size_t count) {
@@ -45,6 +50,8 @@ void check_weights(const std::vector<double>& weights, std::size_t count) {
                   " must be finite and > 0");
 }
 
+template void check_finite<2>(const Vec<2>&, const std::string&);
+template void check_finite<3>(const Vec<3>&, const std::string&);
 template void check_points<2>(const std::vector<Vec<2>>&, std::size_t, const char*);
 template void check_points<3>(const std::vector<Vec<3>>&, std::size_t, const char*);
 

@@ -3,11 +3,19 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "castel/vec.hpp"
 
 namespace castel {
+
+/// Throws `what is NaN` (or inf, -inf) unless x is finite.
+void check_finite(double x, const std::string& what);
+
+/// Throws `what[j] is NaN` for the first coordinate j that is not finite.
+template <int D>
+void check_finite(const Vec<D>& p, const std::string& what);
 
 /// Checks user-given parameters: one per point, finite and strictly increasing.
 /// `what` names them in messages (`params`).
