@@ -10,6 +10,7 @@
 #include "castel/bezier_subdivision.hpp"
 #include "castel/bounding_box.hpp"
 #include "castel/error.hpp"
+#include "support.hpp"
 
 using namespace castel;
 
@@ -280,25 +281,18 @@ BOOST_AUTO_TEST_CASE(bounding_box_contains_the_curve) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_named) {
-  auto message = [](auto&& make) -> std::string {
-    try {
-      make();
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  using castel::test::error_message;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  BOOST_TEST(message([] { Bezier<2>(std::vector<Vec2>{{{0, 0}}}); }) == "poles: at least 2 are needed, got 1");
-  BOOST_TEST(message([&] { Bezier<2>(std::vector<Vec2>{{{0, 0}}, {{1, nan}}}); }) == "poles[1][1] is NaN");
-  BOOST_TEST(message([] { Bezier<2>({{{0, 0}}, {{1, 1}}}, {1, 0}); }) == "weights[1] = 0 must be finite and > 0");
-  BOOST_TEST(message([] { Bezier<2>({{{0, 0}}, {{1, 1}}}, {1}); }) ==
+  BOOST_TEST(error_message([] { Bezier<2>(std::vector<Vec2>{{{0, 0}}}); }) == "poles: at least 2 are needed, got 1");
+  BOOST_TEST(error_message([&] { Bezier<2>(std::vector<Vec2>{{{0, 0}}, {{1, nan}}}); }) == "poles[1][1] is NaN");
+  BOOST_TEST(error_message([] { Bezier<2>({{{0, 0}}, {{1, 1}}}, {1, 0}); }) == "weights[1] = 0 must be finite and > 0");
+  BOOST_TEST(error_message([] { Bezier<2>({{{0, 0}}, {{1, 1}}}, {1}); }) ==
              "weights: 2 are needed, one per pole, got 1");
   const Bezier<2> b(std::vector<Vec2>{{{0, 0}}, {{1, 1}}});
-  BOOST_TEST(message([&] { b.evaluate(nan); }) == "t is NaN");
-  BOOST_TEST(message([&] { b.evaluate(1.5); }) ==
+  BOOST_TEST(error_message([&] { b.evaluate(nan); }) == "t is NaN");
+  BOOST_TEST(error_message([&] { b.evaluate(1.5); }) ==
              "t = 1.5 is outside the domain [0, 1] (extrapolation policy: error)");
   BOOST_TEST((b.evaluate(1.5, Extrapolation::clamp) == Vec2{{1, 1}}));
   BOOST_TEST((b.evaluate(1.5, Extrapolation::extend) == Vec2{{1.5, 1.5}}));
-  BOOST_TEST(message([&] { b.derivatives(0.5, -1); }) == "derivative order k = -1 must be >= 0");
+  BOOST_TEST(error_message([&] { b.derivatives(0.5, -1); }) == "derivative order k = -1 must be >= 0");
 }

@@ -7,19 +7,11 @@
 #include "castel/bspline.hpp"
 #include "castel/error.hpp"
 #include "castel/polyline.hpp"
+#include "support.hpp"
 
 using namespace castel;
 
-namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-}  // namespace
+using castel::test::error_message;
 
 // The NURBS Book, Ex. 2.3 (pp. 68-72), as recomputed in ../shared/notes/peers.md R1:
 // p = 2, U = {0,0,0,1,2,3,4,4,5,5,5}, u = 5/2: span 4, N = [1/8, 3/4, 1/8],
@@ -91,7 +83,7 @@ BOOST_AUTO_TEST_CASE(polyline_interpolates_with_chord_length) {
   for (double t : {0.5, 4.0, 7.0, 16.0}) BOOST_TEST(std::fabs(norm(p.derivatives(t, 1)[1]) - 1.0) <= 1e-15);
   const auto u = polyline(pts, Parametrization::uniform);
   BOOST_TEST(u.domain().last == 2.0);
-  BOOST_TEST(message_of([] { polyline<2>({{{0, 0}}, {{0, 0}}, {{1, 1}}}); }) ==
+  BOOST_TEST(error_message([] { polyline<2>({{{0, 0}}, {{0, 0}}, {{1, 1}}}); }) ==
              "points[1] coincides with points[0]: chord parametrization needs distinct consecutive points");
 }
 
@@ -116,24 +108,24 @@ BOOST_AUTO_TEST_CASE(periodic_curves_wrap) {
   BOOST_TEST(norm(l[1] - r[1]) <= 1e-14);
   auto bad = p;
   bad[5] = {{9, 9}};
-  BOOST_TEST(message_of([&] { BSpline<2>(2, u, bad, {}, true); }) ==
+  BOOST_TEST(error_message([&] { BSpline<2>(2, u, bad, {}, true); }) ==
              "poles: a periodic curve repeats its first degree poles at its end: poles[5] differs from poles[1]");
 }
 
 BOOST_AUTO_TEST_CASE(validation_names_the_fault) {
   const std::vector<Vec2> p5(5);
-  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, 0.4, 0.3, 1, 1, 1}, p5); }) ==
+  BOOST_TEST(error_message([&] { BSpline<2>(3, {0, 0, 0, 0, 0.4, 0.3, 1, 1, 1}, p5); }) ==
              "knots must be non-decreasing: knots[5] = 0.3 < knots[4] = 0.4");
-  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, 1, 1, 1, 1}, p5); }) ==
+  BOOST_TEST(error_message([&] { BSpline<2>(3, {0, 0, 0, 0, 1, 1, 1, 1}, p5); }) ==
              "knots: 9 are needed (poles 5 + degree 3 + 1), got 8");
-  BOOST_TEST(message_of([&] { BSpline<2>(0, {0, 1}, std::vector<Vec2>(1)); }) == "degree = 0 must be >= 1");
-  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, p5, {1, 1, -1, 1, 1}); }) ==
+  BOOST_TEST(error_message([&] { BSpline<2>(0, {0, 1}, std::vector<Vec2>(1)); }) == "degree = 0 must be >= 1");
+  BOOST_TEST(error_message([&] { BSpline<2>(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, p5, {1, 1, -1, 1, 1}); }) ==
              "weights[2] = -1 must be finite and > 0");
-  BOOST_TEST(message_of([&] { BSpline<2>(2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1}, std::vector<Vec2>(6)); }) ==
+  BOOST_TEST(error_message([&] { BSpline<2>(2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1}, std::vector<Vec2>(6)); }) ==
              "knots[3] = 0.5 has multiplicity 3, more than 2 for degree 2 inside the domain");
-  BOOST_TEST(message_of([&] { BSpline<2>(3, {0, 0, 0, 0, std::nan(""), 1, 1, 1, 1}, p5); }) == "knots[4] is NaN");
+  BOOST_TEST(error_message([&] { BSpline<2>(3, {0, 0, 0, 0, std::nan(""), 1, 1, 1, 1}, p5); }) == "knots[4] is NaN");
   const BSpline<2> ok(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, p5);
-  BOOST_TEST(message_of([&] { ok.evaluate(1.5); }) ==
+  BOOST_TEST(error_message([&] { ok.evaluate(1.5); }) ==
              "t = 1.5 is outside the domain [0, 1] (extrapolation policy: error)");
-  BOOST_TEST(message_of([&] { ok.evaluate(std::nan("")); }) == "t is NaN");
+  BOOST_TEST(error_message([&] { ok.evaluate(std::nan("")); }) == "t is NaN");
 }

@@ -16,6 +16,7 @@
 #include "castel/bezier.hpp"
 #include "castel/cgal/exact_bezier.hpp"
 #include "castel/error.hpp"
+#include "support.hpp"
 
 using castel::Bezier;
 using castel::Vec;
@@ -43,25 +44,6 @@ double weight_ratio(const std::vector<double>& w) {
 template <int D>
 double max_abs_diff(const Vec<D>& a, const Vec<D>& b) {
   return castel::max_abs(a - b);
-}
-
-/// Random curve: poles uniform in a box of random size 10^[-2, 3] with a random offset
-/// (so that the polygon size is not always the box), weights log-uniform in [1/4, 4].
-template <int D>
-Bezier<D> random_curve(std::mt19937& rng, int degree, bool rational) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_real_distribution<double> expo(-2.0, 3.0);
-  std::uniform_real_distribution<double> logw(-2.0, 2.0);
-  const double scale = std::pow(10.0, expo(rng));
-  Vec<D> offset;
-  for (int c = 0; c < D; ++c) offset[c] = 0.5 * scale * unit(rng);
-  std::vector<Vec<D>> poles(static_cast<std::size_t>(degree) + 1);
-  for (auto& p : poles)
-    for (int c = 0; c < D; ++c) p[c] = offset[c] + scale * unit(rng);
-  std::vector<double> weights;
-  if (rational)
-    for (int i = 0; i <= degree; ++i) weights.push_back(std::exp2(logw(rng)));
-  return Bezier<D>(std::move(poles), std::move(weights));
 }
 
 std::vector<double> random_parameters(std::mt19937& rng) {
@@ -119,7 +101,7 @@ Worst measure(std::mt19937& rng, bool rational) {
   Worst worst;
   for (int n = 1; n <= max_degree; ++n)
     for (int c = 0; c < curves_per_degree; ++c) {
-      const Bezier<D> b = random_curve<D>(rng, n, rational);
+      const Bezier<D> b = castel::test::random_scaled_bezier<D>(rng, n, rational);
       const double ratio = weight_ratio(b.weights());
       const double unit = polygon_size(b) * ratio * DBL_EPSILON;
       for (double t : random_parameters(rng)) {
@@ -170,7 +152,7 @@ BOOST_AUTO_TEST_CASE(reference_matches_arrangement_traits) {
   int compared = 0;
   for (int n = 1; n <= max_degree; ++n)
     for (int c = 0; c < 2; ++c) {
-      const Bezier<2> b = random_curve<2>(rng, n, false);
+      const Bezier<2> b = castel::test::random_scaled_bezier<2>(rng, n, false);
       std::vector<double> ts = random_parameters(rng);
       ts.resize(8);
       for (double t : ts) {

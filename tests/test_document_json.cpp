@@ -5,18 +5,14 @@
 
 #include "castel/error.hpp"
 #include "castel/json/document_json.hpp"
+#include "support.hpp"
 
 using namespace castel;
 
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    json::read_document(text, "doc.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_message([&] { json::read_document(text, "doc.json"); });
 }
 
 std::string doc_with(const std::string& curve) {

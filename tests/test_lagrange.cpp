@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support.hpp"
 #include "castel/error.hpp"
 #include "castel/lagrange.hpp"
 
@@ -100,14 +101,9 @@ Cubic random_cubic(std::mt19937& rng) {
 
 template <class F>
 void check_error(F&& f, const std::string& expected) {
-  try {
-    f();
-    BOOST_ERROR("no castel::Error thrown; expected one containing '" << expected << "'");
-  } catch (const castel::Error& e) {
-    const std::string what = e.what();
-    BOOST_TEST(what.find(expected) != std::string::npos,
-               "message '" << what << "' should contain '" << expected << "'");
-  }
+  const std::string what = castel::test::error_message(std::forward<F>(f));
+  BOOST_TEST(what.find(expected) != std::string::npos,
+             "message '" << what << "' should contain '" << expected << "'");
 }
 
 /// Parameters inside [a, b]: an even grid, every node, and points 1e-9 (b - a) either side

@@ -23,6 +23,7 @@
 
 #include "castel/bezier.hpp"
 #include "castel/error.hpp"
+#include "support.hpp"
 #include "castel/occt/bezier_conversion.hpp"
 
 using castel::Bezier;
@@ -38,25 +39,6 @@ const unsigned seed = [] {
 }();
 constexpr int curves_per_case = 6;  // per degree, per rational/polynomial, per dimension
 constexpr int samples = 129;        // parameters per curve, t = 0 and t = 1 included
-
-// Poles in a box of random size (1e-2 .. 1e3) around a random centre; weights in
-// [0.25, 4] when rational (random, hence never all equal).
-template <int D>
-Bezier<D> random_bezier(std::mt19937& rng, int degree, bool rational) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_real_distribution<double> exponent(-2.0, 3.0);
-  std::uniform_real_distribution<double> log_w(std::log(0.25), std::log(4.0));
-  const double size = std::pow(10.0, exponent(rng));
-  Vec<D> centre;
-  for (int k = 0; k < D; ++k) centre[k] = 2 * size * unit(rng);
-  std::vector<Vec<D>> poles(static_cast<std::size_t>(degree) + 1);
-  for (auto& p : poles)
-    for (int k = 0; k < D; ++k) p[k] = centre[k] + size * unit(rng);
-  std::vector<double> weights;
-  if (rational)
-    for (int i = 0; i <= degree; ++i) weights.push_back(std::exp(log_w(rng)));
-  return Bezier<D>(std::move(poles), std::move(weights));
-}
 
 bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
@@ -219,7 +201,7 @@ void check_all(const char* label) {
     int count = 0;
     for (int degree = 1; degree <= occt::max_bezier_degree; ++degree)
       for (int i = 0; i < curves_per_case; ++i) {
-        const auto c = random_bezier<D>(rng, degree, rational != 0);
+        const auto c = castel::test::random_scaled_bezier<D>(rng, degree, rational != 0);
         const auto h = occt::to_occt(c);
         BOOST_REQUIRE(!h.IsNull());
         BOOST_TEST(h->Degree() == degree);
@@ -269,15 +251,6 @@ Bezier<D> line_of_degree(int degree, bool rational) {
   return Bezier<D>(std::move(poles), std::move(weights));
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const castel::Error& e) {
-    return e.what();
-  }
-  return "(no castel::Error)";
-}
 
 }  // namespace
 
@@ -289,11 +262,11 @@ BOOST_AUTO_TEST_CASE(degree_25_accepted_26_and_30_refused) {
   for (bool rational : {false, true}) {
     BOOST_TEST(occt::to_occt(line_of_degree<3>(25, rational))->Degree() == 25);
     BOOST_TEST(occt::to_occt(line_of_degree<2>(25, rational))->Degree() == 25);
-    BOOST_TEST(error_of([&] { occt::to_occt(line_of_degree<3>(26, rational)); }) ==
+    BOOST_TEST(castel::test::error_message([&] { occt::to_occt(line_of_degree<3>(26, rational)); }) ==
                "Bezier of degree 26 exceeds OCCT's maximum degree 25");
-    BOOST_TEST(error_of([&] { occt::to_occt(line_of_degree<2>(26, rational)); }) ==
+    BOOST_TEST(castel::test::error_message([&] { occt::to_occt(line_of_degree<2>(26, rational)); }) ==
                "Bezier of degree 26 exceeds OCCT's maximum degree 25");
-    BOOST_TEST(error_of([&] { occt::to_occt(line_of_degree<3>(30, rational)); }) ==
+    BOOST_TEST(castel::test::error_message([&] { occt::to_occt(line_of_degree<3>(30, rational)); }) ==
                "Bezier of degree 30 exceeds OCCT's maximum degree 25");
   }
 }
@@ -303,8 +276,8 @@ BOOST_AUTO_TEST_CASE(null_handles_refused) {
   const Handle(Geom2d_BezierCurve) h2;
   BOOST_CHECK_THROW(occt::from_occt(h3), castel::Error);
   BOOST_CHECK_THROW(occt::from_occt(h2), castel::Error);
-  BOOST_TEST(error_of([&] { occt::from_occt(h3); }) == "from_occt: null Geom_BezierCurve handle");
-  BOOST_TEST(error_of([&] { occt::from_occt(h2); }) == "from_occt: null Geom2d_BezierCurve handle");
+  BOOST_TEST(castel::test::error_message([&] { occt::from_occt(h3); }) == "from_occt: null Geom_BezierCurve handle");
+  BOOST_TEST(castel::test::error_message([&] { occt::from_occt(h2); }) == "from_occt: null Geom2d_BezierCurve handle");
 }
 
 // A weight castel accepts (finite, > 0) but OCCT refuses (<= gp::Resolution()): OCCT's
@@ -313,8 +286,8 @@ BOOST_AUTO_TEST_CASE(occt_exceptions_become_castel_errors) {
   const double tiny = 1e-310;  // subnormal, below DBL_MIN = gp::Resolution()
   const Bezier<3> c3({{{0, 0, 0}}, {{1, 0, 0}}, {{2, 1, 0}}}, {1.0, tiny, 1.0});
   const Bezier<2> c2({{{0, 0}}, {{1, 0}}, {{2, 1}}}, {1.0, tiny, 1.0});
-  const auto m3 = error_of([&] { occt::to_occt(c3); });
-  const auto m2 = error_of([&] { occt::to_occt(c2); });
+  const auto m3 = castel::test::error_message([&] { occt::to_occt(c3); });
+  const auto m2 = castel::test::error_message([&] { occt::to_occt(c2); });
   BOOST_TEST_MESSAGE("OCCT failure rethrown as: " << m3);
   BOOST_TEST(m3.find("to_occt(Bezier<3>): OCCT Standard_ConstructionError") == 0, m3);
   BOOST_TEST(m2.find("to_occt(Bezier<2>): OCCT Standard_ConstructionError") == 0, m2);
