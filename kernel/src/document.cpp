@@ -113,12 +113,15 @@ std::vector<std::vector<std::size_t>> DocumentOf<D>::resolve_wires() const {
       } else {
         const auto& name = std::get<std::string>(ref);
         std::size_t found = curves.size();
-        for (std::size_t i = 0; i < curves.size(); ++i)
-          if (curves[i].name == name) found = i;
+        for (std::size_t i = 0; i < curves.size() && found == curves.size(); ++i)
+          if (curves[i].name == name) found = i;  // the first, as select() picks
         if (found == curves.size()) throw Error(where + " = '" + name + "' names no curve");
         chain.push_back(found);
       }
     }
+    if (!wires[w].reversed.empty() && wires[w].reversed.size() != chain.size())
+      throw Error("wires[" + std::to_string(w) + "].reversed has " + std::to_string(wires[w].reversed.size()) +
+                  " flags for " + std::to_string(chain.size()) + " curves (one per curve, or none)");
     out.push_back(std::move(chain));
   }
   return out;

@@ -281,8 +281,8 @@ DocumentOf<D> read_curves(const json& root) {
       const Reader r = rw.at(i);
       const json& wj = (*w)[i];
       if (!wj.is_object()) r.fail(std::string("must be an object, got ") + type_of(wj));
-      if (const auto key = unknown_key(wj, {"name", "curves"}))
-        r.fail("has \"" + *key + "\", which a wire does not take (it takes name, curves)");
+      if (const auto key = unknown_key(wj, {"name", "curves", "reversed"}))
+        r.fail("has \"" + *key + "\", which a wire does not take (it takes name, curves, reversed)");
       Wire wire;
       if (const json* n = find(wj, "name")) wire.name = r.at("name").string(*n);
       const json& refs = require(r, wj, "curves");
@@ -294,6 +294,13 @@ DocumentOf<D> read_curves(const json& root) {
           wire.curves.emplace_back(refs[j].get<std::size_t>());
         else
           rc.at(j).fail(std::string("must be a curve name or a 0-based index, got ") + type_of(refs[j]));
+      }
+      if (const json* rev = find(wj, "reversed")) {
+        const Reader rr = r.at("reversed");
+        for (std::size_t j = 0; j < rr.array(*rev).size(); ++j) {
+          if (!(*rev)[j].is_boolean()) rr.at(j).fail(std::string("must be true or false, got ") + type_of((*rev)[j]));
+          wire.reversed.push_back((*rev)[j].get<bool>());
+        }
       }
       doc.wires.push_back(std::move(wire));
     }
@@ -413,6 +420,8 @@ json write_root(const DocumentOf<D>& doc) {
       json refs = json::array();
       for (const auto& ref : w.curves) std::visit([&](const auto& v) { refs.push_back(v); }, ref);
       wj["curves"] = std::move(refs);
+      if (std::find(w.reversed.begin(), w.reversed.end(), true) != w.reversed.end())
+        wj["reversed"] = w.reversed;
       wires.push_back(std::move(wj));
     }
     root["wires"] = std::move(wires);

@@ -120,10 +120,13 @@ struct DocumentCurve {
       : name(std::move(curve_name)), source(std::move(curve_source)), curve(build_curve(source)) {}
 };
 
-/// A wire names its curves by name or by 0-based index, in order.
+/// A wire names its curves by name or by 0-based index, in order. `reversed` is empty (every
+/// curve runs forward) or has one flag per curve: true where the wire runs that curve from
+/// its end to its start, as a STEP or BREP wire may use an edge.
 struct Wire {
   std::string name;
   std::vector<std::variant<std::string, std::size_t>> curves;
+  std::vector<bool> reversed;
 };
 
 template <int D>
@@ -135,7 +138,8 @@ struct DocumentOf {
   /// The curve a command-line selector names: a name first, else a 0-based index.
   /// Throws castel::Error when it names none.
   std::size_t select(const std::string& selector) const;
-  /// Resolves every wire's references; throws naming `wires[i].curves[j]` when one fails.
+  /// Resolves every wire's references; throws naming `wires[i].curves[j]` when one fails, or
+  /// `wires[i].reversed` when it is neither empty nor one flag per curve.
   std::vector<std::vector<std::size_t>> resolve_wires() const;
 };
 
