@@ -8,6 +8,9 @@ castel_add_library(occt ${CASTEL_OCCT_SOURCES})
 # The public header includes OCCT headers: SYSTEM, so that their warnings never count.
 target_include_directories(castel_occt SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 # Geom_* (TKG3d), Geom2d_* (TKG2d), gp/TColgp (TKMath), Standard_Failure (TKernel),
-# GeomConvert (TKGeomBase).
-target_link_libraries(castel_occt PUBLIC castel::kernel TKernel TKMath TKG2d TKG3d TKGeomBase)
+# GeomConvert (TKGeomBase), edges and BREP files (TKBRep, TKTopAlgo), healing (TKShHealing),
+# STEP and IGES (TKXSBase, TKSTEPBase, TKSTEP, TKIGES). Listed one by one: Debian links
+# --as-needed.
+target_link_libraries(castel_occt PUBLIC castel::kernel TKernel TKMath TKG2d TKG3d TKGeomBase
+                      TKGeomAlgo TKBRep TKTopAlgo TKShHealing TKXSBase TKSTEPBase TKSTEP TKIGES)
 
