@@ -70,8 +70,8 @@ struct Model {
 /// its format, truncated, no shape, or OCCT failing (with OCCT's message where it has one).
 Model read_model(const std::string& path, const ReadOptions& options = {});
 
-/// The model as a curve document: one "bspline" curve per model curve (named as in the file,
-/// else by its edge: "edge 12"), wires with their orientation, the unit.
+/// The model as a curve document: one "bspline" curve per model curve, named as in the file
+/// (unnamed ones are selected by index), wires with their orientation, the unit.
 DocumentOf<3> to_document(const Model& model);
 
 }  // namespace castel::occt

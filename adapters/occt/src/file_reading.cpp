@@ -1,0 +1,201 @@
+#include "file_reading.hpp"
+
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESData_BasicEditor.hxx>
+#include <IGESData_GlobalSection.hxx>
+#include <IGESData_IGESEntity.hxx>
+#include <IGESData_IGESModel.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
+#include <Interface_Static.hxx>
+#include <Message_ProgressScope.hxx>
+#include <Resource_Manager.hxx>
+#include <STEPControl_Reader.hxx>
+#include <ShapeProcess_Context.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepGeom_TrimmedCurve.hxx>
+#include <StepRepr_RepresentationItem.hxx>
+#include <StepShape_EdgeCurve.hxx>
+#include <TColStd_SequenceOfAsciiString.hxx>
+#include <TCollection_HAsciiString.hxx>
+#include <TopAbs_ShapeEnum.hxx>
+#include <TransferBRep.hxx>
+#include <Transfer_Binder.hxx>
+#include <Transfer_TransientProcess.hxx>
+#include <XSControl_TransferReader.hxx>
+#include <XSControl_WorkSession.hxx>
+
+#include <map>
+#include <optional>
+
+#include "castel/error.hpp"
+#include "length_units.hpp"
+
+namespace castel::occt::detail {
+
+namespace {
+
+// Read raw: a shape-processing sequence with no operator (XSAlgo_AlgoContainer::ProcessShape
+// then returns the translated shape as it is). OCCT shares one Resource_Manager per
+// resource file, so the empty sequence is added to it before every raw read.
+constexpr const char* raw_sequence = "CastelRaw";
+
+void choose_healing(const char* resource, const char* sequence_static, const char* healing_sequence, bool heal) {
+  if (heal) {
+    Interface_Static::SetCVal(sequence_static, healing_sequence);
+    return;
+  }
+  const Handle(ShapeProcess_Context) context = new ShapeProcess_Context(resource, "");
+  context->ResourceManager()->SetResource((std::string(raw_sequence) + ".exec.op").c_str(), "");
+  Interface_Static::SetCVal(sequence_static, raw_sequence);
+}
+
+void add_checks(const Interface_CheckIterator& checks, std::map<std::string, int>& counts) {
+  for (checks.Start(); checks.More(); checks.Next()) {
+    const Handle(Interface_Check)& check = checks.Value();
+    for (Standard_Integer i = 1; i <= check->NbFails(); ++i) ++counts[std::string("fail: ") + check->CFail(i)];
+    for (Standard_Integer i = 1; i <= check->NbWarnings(); ++i) ++counts[std::string("warning: ") + check->CWarning(i)];
+  }
+}
+
+void append_counts(const std::map<std::string, int>& counts, std::vector<std::string>& out) {
+  for (const auto& [text, n] : counts)
+    out.push_back(n == 1 ? "OCCT " + text : "OCCT " + text + " (" + std::to_string(n) + " entities)");
+}
+
+std::string text_of(const Handle(TCollection_HAsciiString)& s) {
+  if (s.IsNull()) return "";
+  std::string t = s->ToCString();
+  return t == "NONE" ? "" : t;  // CATIA and others write NONE for "no name"
+}
+
+std::string step_name(const Handle(Standard_Transient)& entity) {
+  if (const auto edge = Handle(StepShape_EdgeCurve)::DownCast(entity); !edge.IsNull()) {
+    std::string n = text_of(edge->Name());
+    if (n.empty() && !edge->EdgeGeometry().IsNull()) n = text_of(edge->EdgeGeometry()->Name());
+    return n;
+  }
+  if (const auto trimmed = Handle(StepGeom_TrimmedCurve)::DownCast(entity); !trimmed.IsNull()) {
+    std::string n = text_of(trimmed->Name());
+    if (n.empty() && !trimmed->BasisCurve().IsNull()) n = text_of(trimmed->BasisCurve()->Name());
+    return n;
+  }
+  if (const auto item = Handle(StepRepr_RepresentationItem)::DownCast(entity); !item.IsNull())
+    return text_of(item->Name());
+  return "";
+}
+
+std::string iges_name(const Handle(Standard_Transient)& entity) {
+  const auto e = Handle(IGESData_IGESEntity)::DownCast(entity);
+  if (e.IsNull() || !e->HasName()) return "";
+  std::string n = text_of(e->NameValue());
+  while (!n.empty() && n.back() == ' ') n.pop_back();
+  return n;
+}
+
+// Every edge and wire the transfer made, by the entity it came from.
+template <class Name>
+void collect_names(XSControl_Reader& reader, Name name_of, ReadShape& out) {
+  const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
+  if (process.IsNull()) return;
+  for (Standard_Integer i = 1; i <= process->NbMapped(); ++i) {
+    const Handle(Transfer_Binder) binder = process->MapItem(i);
+    if (binder.IsNull() || !binder->HasResult()) continue;
+    const TopoDS_Shape s = TransferBRep::ShapeResult(binder);
+    if (s.IsNull() || (s.ShapeType() != TopAbs_EDGE && s.ShapeType() != TopAbs_WIRE) || out.names.IsBound(s)) continue;
+    const std::string name = name_of(process->Mapped(i));
+    if (!name.empty()) out.names.Bind(s, name);
+  }
+}
+
+void check_status(IFSelect_ReturnStatus status, const std::string& path, const char* format,
+                  const std::vector<std::string>& messages) {
+  if (status == IFSelect_RetDone) return;
+  std::string why = status == IFSelect_RetVoid ? "it holds no " + std::string(format) + " data"
+                                               : "OCCT cannot read it as " + std::string(format);
+  if (!messages.empty()) why += " (" + messages.front() + ")";
+  throw Error(path + ": " + why);
+}
+
+template <class Reader>
+void transfer(Reader& reader, const std::string& path, const Message_ProgressRange& progress, ReadShape& out) {
+  std::map<std::string, int> counts;
+  add_checks(reader.WS()->ModelCheckList(), counts);
+  if (reader.NbRootsForTransfer() == 0) throw Error(path + ": the file holds no shape that OCCT can transfer");
+  reader.TransferRoots(progress);
+  add_checks(reader.WS()->TransferReader()->TransientProcess()->CheckList(Standard_False), counts);
+  append_counts(counts, out.warnings);
+  out.shape = reader.OneShape();
+  if (out.shape.IsNull()) throw Error(path + ": OCCT transferred no shape from the file");
+}
+
+void read_step(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
+  STEPControl_Reader reader;
+  choose_healing("STEP", "read.step.sequence", "FromSTEP", heal);
+  check_status(reader.ReadFile(path.c_str()), path, "STEP", out.warnings);
+  TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
+  reader.FileUnits(lengths, angles, solid_angles);
+  if (!lengths.IsEmpty()) {
+    static const std::map<std::string, std::string> si{{"millimetre", "mm"}, {"metre", "m"}, {"centimetre", "cm"},
+                                                       {"kilometre", "km"}, {"micrometre", "um"}};
+    std::string name = lengths.First().ToCString();
+    if (const auto it = si.find(name); it != si.end()) name = it->second;
+    if (name == "FOOT" || name == "foot") name = "ft";
+    if (const auto unit = find_length_unit(name)) {
+      out.units = unit->castel;
+      reader.SetSystemLengthUnit(unit->millimetres);  // no scaling: coordinates as written
+    } else {
+      out.warnings.push_back("the file's length unit '" + name + "' is not one castel knows: OCCT scaled it to mm");
+    }
+    if (lengths.Length() > 1)
+      out.warnings.push_back("the file has " + std::to_string(lengths.Length()) + " length units; castel used the first");
+  }
+  transfer(reader, path, progress, out);
+  collect_names(reader, step_name, out);
+}
+
+void read_iges(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
+  IGESControl_Reader reader;
+  choose_healing("IGES", "read.iges.sequence", "FromIGES", heal);
+  // B-splines whole, not split at C0 knots (occt-cgal.md §1.9).
+  Interface_Static::SetIVal("read.iges.bspline.continuity", 0);
+  check_status(reader.ReadFile(path.c_str()), path, "IGES", out.warnings);
+  IGESData_GlobalSection& global = reader.IGESModel()->ChangeGlobalSection();
+  std::optional<LengthUnit> unit;
+  for (const auto& u : length_units)
+    if (u.iges_flag == global.UnitFlag()) unit = u;
+  if (global.UnitFlag() == 3 && !global.UnitName().IsNull()) unit = find_length_unit(global.UnitName()->ToCString());
+  if (unit) {
+    out.units = unit->castel;
+    global.SetCascadeUnit(IGESData_BasicEditor::UnitFlagValue(unit->iges_flag));  // no scaling
+  } else {
+    out.warnings.push_back("the file's unit flag " + std::to_string(global.UnitFlag()) +
+                           " is not one castel knows: OCCT scaled it to mm");
+  }
+  transfer(reader, path, progress, out);
+  collect_names(reader, iges_name, out);
+}
+
+void read_brep(const std::string& path, const Message_ProgressRange& progress, ReadShape& out) {
+  BRep_Builder builder;
+  if (!BRepTools::Read(out.shape, path.c_str(), builder, progress) || out.shape.IsNull())
+    throw Error(path + ": OCCT cannot read it as BREP");
+  out.warnings.push_back("BREP files carry no length unit: mm assumed");
+}
+
+}  // namespace
+
+ReadShape read_shape(const std::string& path, FileFormat format, bool heal, const Message_ProgressRange& progress) {
+  ReadShape out;
+  switch (format) {
+    case FileFormat::step: read_step(path, heal, progress, out); break;
+    case FileFormat::iges: read_iges(path, heal, progress, out); break;
+    case FileFormat::brep: read_brep(path, progress, out); break;
+  }
+  return out;
+}
+
+}  // namespace castel::occt::detail
