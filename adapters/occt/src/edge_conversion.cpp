@@ -27,6 +27,10 @@ CurveConversion trimmed(const Handle(Geom_Curve)& located, double first, double 
   Handle(Geom_Curve) basis = located;
   while (const auto t = Handle(Geom_TrimmedCurve)::DownCast(basis)) basis = t->BasisCurve();
   const std::string type = basis->DynamicType()->Name();
+  if (!basis->IsPeriodic()) {  // a range a few ulps outside the curve's (rounded in the file) is the curve's
+    if (first < basis->FirstParameter() && same_parameter(first, basis->FirstParameter())) first = basis->FirstParameter();
+    if (last > basis->LastParameter() && same_parameter(last, basis->LastParameter())) last = basis->LastParameter();
+  }
   const bool whole = same_parameter(first, basis->FirstParameter()) && same_parameter(last, basis->LastParameter());
   Handle(Geom_BSplineCurve) bspline = Handle(Geom_BSplineCurve)::DownCast(basis);
   if (const auto bezier = Handle(Geom_BezierCurve)::DownCast(basis); !bezier.IsNull())

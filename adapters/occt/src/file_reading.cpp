@@ -4,12 +4,14 @@
 #include <BRep_Builder.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
+#include <IGESBasic_Name.hxx>
 #include <IGESData_BasicEditor.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESEntity.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Check.hxx>
 #include <Interface_CheckIterator.hxx>
+#include <Interface_EntityIterator.hxx>
 #include <Interface_Static.hxx>
 #include <Message_ProgressScope.hxx>
 #include <Resource_Manager.hxx>
@@ -43,14 +45,29 @@ namespace {
 // resource file, so the empty sequence is added to it before every raw read.
 constexpr const char* raw_sequence = "CastelRaw";
 
-void choose_healing(const char* resource, const char* sequence_static, const char* healing_sequence, bool heal) {
-  if (heal) {
-    Interface_Static::SetCVal(sequence_static, healing_sequence);
-    return;
+// Sets one of OCCT's global settings (Interface_Static) for the life of the object, so that
+// castel's reading leaves other OCCT readers in the process as they were.
+class StaticSetting {
+ public:
+  StaticSetting(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = Interface_Static::CVal(name)) old_ = old;
+    Interface_Static::SetCVal(name, value.c_str());
   }
+  ~StaticSetting() { Interface_Static::SetCVal(name_, old_.c_str()); }
+  StaticSetting(const StaticSetting&) = delete;
+  StaticSetting& operator=(const StaticSetting&) = delete;
+
+ private:
+  const char* name_;
+  std::string old_;
+};
+
+// The shape-processing sequence to read with: OCCT's healing, or the empty raw one.
+std::string healing(const char* resource, const char* healing_sequence, bool heal) {
+  if (heal) return healing_sequence;
   const Handle(ShapeProcess_Context) context = new ShapeProcess_Context(resource, "");
   context->ResourceManager()->SetResource((std::string(raw_sequence) + ".exec.op").c_str(), "");
-  Interface_Static::SetCVal(sequence_static, raw_sequence);
+  return raw_sequence;
 }
 
 void add_checks(const Interface_CheckIterator& checks, std::map<std::string, int>& counts) {
@@ -88,10 +105,15 @@ std::string step_name(const Handle(Standard_Transient)& entity) {
   return "";
 }
 
+// The name property (406 form 15) where there is one, else the 8-character entity label
+// (without its subscript: it numbers entities that share a label).
 std::string iges_name(const Handle(Standard_Transient)& entity) {
   const auto e = Handle(IGESData_IGESEntity)::DownCast(entity);
-  if (e.IsNull() || !e->HasName()) return "";
-  std::string n = text_of(e->NameValue());
+  if (e.IsNull()) return "";
+  std::string n;
+  for (Interface_EntityIterator it = e->Properties(); it.More() && n.empty(); it.Next())
+    if (const auto name = Handle(IGESBasic_Name)::DownCast(it.Value()); !name.IsNull()) n = text_of(name->Value());
+  if (n.empty() && e->HasShortLabel()) n = text_of(e->ShortLabel());
   while (!n.empty() && n.back() == ' ') n.pop_back();
   return n;
 }
@@ -134,7 +156,7 @@ void transfer(Reader& reader, const std::string& path, const Message_ProgressRan
 
 void read_step(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
   STEPControl_Reader reader;
-  choose_healing("STEP", "read.step.sequence", "FromSTEP", heal);
+  const StaticSetting sequence("read.step.sequence", healing("STEP", "FromSTEP", heal));
   check_status(reader.ReadFile(path.c_str()), path, "STEP", out.warnings);
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
   reader.FileUnits(lengths, angles, solid_angles);
@@ -159,9 +181,9 @@ void read_step(const std::string& path, bool heal, const Message_ProgressRange& 
 
 void read_iges(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
   IGESControl_Reader reader;
-  choose_healing("IGES", "read.iges.sequence", "FromIGES", heal);
+  const StaticSetting sequence("read.iges.sequence", healing("IGES", "FromIGES", heal));
   // B-splines whole, not split at C0 knots (occt-cgal.md §1.9).
-  Interface_Static::SetIVal("read.iges.bspline.continuity", 0);
+  const StaticSetting whole("read.iges.bspline.continuity", "0");
   check_status(reader.ReadFile(path.c_str()), path, "IGES", out.warnings);
   IGESData_GlobalSection& global = reader.IGESModel()->ChangeGlobalSection();
   std::optional<LengthUnit> unit;

@@ -1,0 +1,449 @@
+#define BOOST_TEST_MODULE occt_model
+#include <boost/test/unit_test.hpp>
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESData_IGESModel.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <STEPControl_Reader.hxx>
+#include <BRepTools.hxx>
+#include <TopExp.hxx>
+#include <TopLoc_Location.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Trsf.hxx>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "castel/occt/bspline_conversion.hpp"
+#include "castel/occt/edge_conversion.hpp"
+#include "castel/occt/model.hpp"
+#include "support.hpp"
+#include "support_bspline.hpp"
+
+// Edges as castel curves (location, range, orientation), and whole STEP, IGES and BREP files
+// read into a model that agrees with OCCT's own exploration of them.
+
+using namespace castel;
+using castel::test::error_message;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path real_dir = fs::path(CASTEL_SOURCE_DIR) / ".." / "shared" / "data" / "real";
+const fs::path occt_samples = "/usr/share/opencascade/data";
+
+double distance(const Vec3& a, const gp_Pnt& b) { return std::hypot(a[0] - b.X(), a[1] - b.Y(), a[2] - b.Z()); }
+
+// A cubic B-spline with an interior double knot, poles in [-5, 5]^3.
+Handle(Geom_BSplineCurve) sample_curve(bool periodic) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-5, 5);
+  const int n = 7;
+  std::vector<Vec3> poles(n);
+  for (auto& p : poles) p = {u(rng), u(rng), u(rng)};
+  if (periodic) {
+    for (int i = 0; i < 3; ++i) poles.push_back(poles[static_cast<std::size_t>(i)]);
+    std::vector<double> knots;
+    for (int i = 0; i < n + 3 + 4; ++i) knots.push_back(i);
+    return occt::to_occt(BSpline<3>(3, knots, poles, {}, true));
+  }
+  return occt::to_occt(BSpline<3>(3, {0, 0, 0, 0, 0.3, 0.5, 0.5, 1, 1, 1, 1}, poles, {}));
+}
+
+std::vector<fs::path> files_in(const fs::path& dir, bool recursive) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(dir)) return out;
+  auto keep = [&](const fs::directory_entry& e) {
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (e.is_regular_file() && (ext == ".stp" || ext == ".step" || ext == ".igs" || ext == ".iges" || ext == ".brep"))
+      out.push_back(e.path());
+  };
+  if (recursive)
+    for (const auto& e : fs::recursive_directory_iterator(dir)) keep(e);
+  else
+    for (const auto& e : fs::directory_iterator(dir)) keep(e);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// OCCT's own reading and exploration of a file, with its defaults (healing on) except where
+// castel reads differently on purpose: IGES B-splines kept whole, and coordinates in the
+// file's unit, not scaled to millimetres (healing's tolerances are in model units, so the
+// scale changes what it does).
+struct Exploration {
+  TopoDS_Shape shape;
+  int faces = 0, edges = 0, wires = 0, degenerated = 0, without_curve = 0, bspline_edges = 0;
+  TopTools_IndexedMapOfShape edge_map;
+};
+
+Exploration explore(const fs::path& file, double unit_mm) {
+  Exploration x;
+  const occt::FileFormat format = occt::file_format(file.string());
+  if (format == occt::FileFormat::step) {
+    STEPControl_Reader r;
+    BOOST_REQUIRE(r.ReadFile(file.c_str()) == IFSelect_RetDone);
+    r.SetSystemLengthUnit(unit_mm);
+    r.TransferRoots();
+    x.shape = r.OneShape();
+  } else if (format == occt::FileFormat::iges) {
+    IGESControl_Reader r;
+    Interface_Static::SetIVal("read.iges.bspline.continuity", 0);
+    BOOST_REQUIRE(r.ReadFile(file.c_str()) == IFSelect_RetDone);
+    r.IGESModel()->ChangeGlobalSection().SetCascadeUnit(unit_mm);
+    r.TransferRoots();
+    x.shape = r.OneShape();
+    Interface_Static::SetIVal("read.iges.bspline.continuity", 1);
+  } else {
+    BRep_Builder b;
+    BOOST_REQUIRE(BRepTools::Read(x.shape, file.c_str(), b));
+  }
+  TopTools_IndexedMapOfShape faces, wires;
+  TopExp::MapShapes(x.shape, TopAbs_FACE, faces);
+  TopExp::MapShapes(x.shape, TopAbs_WIRE, wires);
+  TopExp::MapShapes(x.shape, TopAbs_EDGE, x.edge_map);
+  x.faces = faces.Extent();
+  x.wires = wires.Extent();
+  x.edges = x.edge_map.Extent();
+  for (int i = 1; i <= x.edges; ++i) {
+    const TopoDS_Edge& e = TopoDS::Edge(x.edge_map(i));
+    Standard_Real f, l;
+    if (BRep_Tool::Degenerated(e))
+      ++x.degenerated;
+    else if (BRep_Tool::Curve(e, f, l).IsNull())
+      ++x.without_curve;
+    else if (BRepAdaptor_Curve(e).GetType() == GeomAbs_BSplineCurve)
+      ++x.bspline_edges;
+  }
+  return x;
+}
+
+double bounding_size(const occt::Model& m) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& c : m.curves)
+    for (const auto& p : c.curve.poles())
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  return m.curves.empty() ? 1.0 : std::max(1e-300, norm(hi - lo));
+}
+
+// The file's length unit in millimetres, from castel's name for it.
+double millimetres(const std::string& unit) {
+  static const std::map<std::string, double> mm{{"mm", 1.0}, {"cm", 10.0}, {"m", 1000.0}, {"inch", 25.4}, {"ft", 304.8}};
+  const auto it = mm.find(unit);
+  BOOST_REQUIRE_MESSAGE(it != mm.end(), "unit " << unit);
+  return it->second;
+}
+
+std::string temp_file(const std::string& name, const std::string& bytes) {
+  const fs::path p = fs::temp_directory_path() / ("castel_test_occt_model_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p.string();
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// OCCT's readers print to stdout; the test's own ones need not.
+struct QuietOcct {
+  QuietOcct() { Message::DefaultMessenger()->ChangePrinters().Clear(); }
+};
+BOOST_TEST_GLOBAL_FIXTURE(QuietOcct);
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(an_edge_keeps_its_location_range_and_orientation) {
+  const Handle(Geom_BSplineCurve) curve = sample_curve(false);
+  // The whole curve: bit for bit what from_occt gives.
+  const TopoDS_Edge whole = BRepBuilderAPI_MakeEdge(curve);
+  const auto w = occt::from_occt_edge(whole);
+  BOOST_TEST(w.exact);
+  BOOST_TEST(w.source == "Geom_BSplineCurve");
+  BOOST_TEST((w.curve.poles() == occt::from_occt(curve).poles()));
+  BOOST_TEST((w.curve.knots() == occt::from_occt(curve).knots()));
+
+  // A located, trimmed edge, then reversed: equal to OCCT's adaptor at the same parameter.
+  gp_Trsf move;
+  move.SetRotation(gp_Ax1(gp_Pnt(1, 2, 3), gp_Dir(1, 1, 0)), 0.7);
+  gp_Trsf shift;
+  shift.SetTranslation(gp_Vec(10, -4, 2));
+  const TopoDS_Edge trimmed = TopoDS::Edge(BRepBuilderAPI_MakeEdge(curve, 0.2, 0.7).Edge().Moved(TopLoc_Location(shift * move)));
+  const BRepAdaptor_Curve adaptor(trimmed);
+  const auto t = occt::from_occt_edge(trimmed);
+  BOOST_TEST(t.curve.domain().first == 0.2);
+  BOOST_TEST(t.curve.domain().last == 0.7);
+  const auto r = occt::from_occt_edge(TopoDS::Edge(trimmed.Reversed()));
+  BOOST_TEST(r.curve.domain().first == 0.2);
+  BOOST_TEST(r.curve.domain().last == 0.7);
+  double worst = 0, worst_reversed = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double u = 0.2 + 0.5 * k / 100.0;
+    worst = std::max(worst, distance(t.curve.evaluate(u), adaptor.Value(u)));
+    worst_reversed = std::max(worst_reversed, distance(r.curve.evaluate(0.9 - u), adaptor.Value(u)));
+  }
+  BOOST_TEST(worst <= 1e-13 * 20);  // poles of size ~20 after the move
+  BOOST_TEST(worst_reversed <= 1e-13 * 20);
+  // The ends are the edge's vertices.
+  BOOST_TEST(distance(r.curve.evaluate(0.2), adaptor.Value(0.7)) <= 1e-13 * 20);
+}
+
+BOOST_AUTO_TEST_CASE(periodic_and_circular_edges) {
+  // A periodic B-spline edge across its seam: OCCT trims it (Geom_TrimmedCurve).
+  const Handle(Geom_BSplineCurve) periodic = sample_curve(true);
+  const double first = periodic->FirstParameter(), period = periodic->LastParameter() - first;
+  const double a = first + 0.6 * period, b = first + 1.3 * period;
+  const TopoDS_Edge seam = BRepBuilderAPI_MakeEdge(periodic, a, b);
+  const BRepAdaptor_Curve adaptor(seam);
+  const auto c = occt::from_occt_edge(seam);
+  BOOST_TEST(c.exact);
+  BOOST_TEST(std::fabs(c.curve.domain().first - a) <= 1e-12 * period);
+  BOOST_TEST(std::fabs(c.curve.domain().last - b) <= 1e-12 * period);
+  double worst = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double u = a + (b - a) * k / 100.0;
+    worst = std::max(worst, distance(c.curve.evaluate(std::clamp(u, c.curve.domain().first, c.curve.domain().last)), adaptor.Value(u)));
+  }
+  BOOST_TEST(worst <= 1e-12 * 10);
+
+  // A circular arc: exact rational, its ends the edge's, every point at the radius.
+  const TopoDS_Edge arc = BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(gp_Pnt(1, 2, 3), gp_Dir(0, 1, 1)), 2.5), 0.3, 2.0);
+  const BRepAdaptor_Curve on_arc(arc);
+  const auto ca = occt::from_occt_edge(arc);
+  BOOST_TEST(ca.exact);
+  BOOST_TEST(ca.source == "Geom_Circle");
+  BOOST_TEST(distance(ca.curve.evaluate(ca.curve.domain().first), on_arc.Value(0.3)) <= 1e-14 * 5);
+  BOOST_TEST(distance(ca.curve.evaluate(ca.curve.domain().last), on_arc.Value(2.0)) <= 1e-14 * 5);
+  double off = 0;
+  for (int k = 0; k <= 200; ++k) {
+    const Vec3 p = ca.curve.evaluate(ca.curve.domain().first + ca.curve.domain().length() * k / 200.0);
+    off = std::max(off, std::fabs(distance(p, gp_Pnt(1, 2, 3)) - 2.5));
+  }
+  BOOST_TEST(off <= 1e-14 * 5);
+}
+
+BOOST_AUTO_TEST_CASE(edges_without_a_curve_are_reported) {
+  BRep_Builder builder;
+  TopoDS_Edge bare;
+  builder.MakeEdge(bare);
+  BOOST_TEST(error_message([&] { occt::from_occt_edge(bare); }) ==
+             "edge: it has no 3D curve, only curves on its faces' surfaces");
+  builder.Degenerated(bare, Standard_True);
+  BOOST_TEST(error_message([&] { occt::from_occt_edge(bare); }) ==
+             "edge: degenerated (it has no 3D curve: a pole or a collapsed side of its face)");
+  BOOST_TEST(error_message([&] { occt::from_occt_edge(TopoDS_Edge()); }) == "edge: the TopoDS_Edge is null");
+}
+
+// Every real file: castel's model counts what OCCT's exploration counts, and every curve is
+// where OCCT's edge is, at the same parameter (B-splines) or at its ends (the rest; a conic's
+// B-spline parameter is OCCT's rational one, not the angle).
+BOOST_AUTO_TEST_CASE(real_files_read_as_occt_explores_them) {
+  BOOST_REQUIRE_MESSAGE(fs::is_directory(real_dir), "the shared real files are missing: " << real_dir);
+  std::vector<fs::path> files = files_in(real_dir, false);
+  const auto samples = files_in(occt_samples, true);
+  files.insert(files.end(), samples.begin(), samples.end());
+  BOOST_TEST(files.size() >= 40u);
+  for (const auto& file : files) {
+    BOOST_TEST_CONTEXT(file.filename().string()) {
+      const occt::Model m = occt::read_model(file.string());
+      const Exploration x = explore(file, millimetres(m.units));
+      BOOST_TEST(m.faces == static_cast<std::size_t>(x.faces));
+      BOOST_TEST(m.edges == static_cast<std::size_t>(x.edges));
+      BOOST_TEST(m.curves.size() + m.skipped.size() == m.edges);
+      const auto degenerated = std::count_if(m.skipped.begin(), m.skipped.end(),
+                                             [](const auto& s) { return s.reason.rfind("degenerated", 0) == 0; });
+      BOOST_TEST(degenerated == x.degenerated);
+      BOOST_TEST(static_cast<int>(m.skipped.size()) == x.degenerated + x.without_curve);
+      const auto bsplines = std::count_if(m.curves.begin(), m.curves.end(),
+                                          [](const auto& c) { return c.source == "Geom_BSplineCurve"; });
+      BOOST_TEST(bsplines <= x.bspline_edges);  // a Bezier or a trimmed B-spline adapts as a B-spline too
+      BOOST_TEST(m.wires.size() <= static_cast<std::size_t>(x.wires));
+      BOOST_REQUIRE(m.edges == static_cast<std::size_t>(x.edges));  // the same edges, by index
+
+      const double size = bounding_size(m);
+      double worst = 0;
+      for (const auto& c : m.curves) {
+        const BRepAdaptor_Curve edge(TopoDS::Edge(x.edge_map(static_cast<int>(c.edge)).Oriented(TopAbs_FORWARD)));
+        const Domain d = c.curve.domain();
+        if (c.source == "Geom_BSplineCurve") {
+          for (int k = 0; k <= 8; ++k) {
+            const double u = k == 8 ? d.last : d.first + d.length() * k / 8.0;
+            worst = std::max(worst, distance(c.curve.evaluate(u), edge.Value(u)));
+          }
+        } else {
+          worst = std::max(worst, distance(c.curve.evaluate(d.first), edge.Value(edge.FirstParameter())));
+          worst = std::max(worst, distance(c.curve.evaluate(d.last), edge.Value(edge.LastParameter())));
+        }
+      }
+      BOOST_TEST(worst <= 1e-12 * size);
+
+      // Wires are chains: each curve, run as the wire runs it, starts where the last ended,
+      // within the tolerance of the vertex the two edges share (healed files have gaps).
+      double gap = 0;
+      for (const auto& w : m.wires)
+        for (std::size_t i = 0; i + 1 < w.curves.size(); ++i) {
+          const auto& a = m.curves[w.curves[i]];
+          const auto& b = m.curves[w.curves[i + 1]];
+          const Vec3 end = w.reversed[i] ? a.curve.evaluate(a.curve.domain().first) : a.curve.evaluate(a.curve.domain().last);
+          const Vec3 start = w.reversed[i + 1] ? b.curve.evaluate(b.curve.domain().last) : b.curve.evaluate(b.curve.domain().first);
+          TopoDS_Vertex common;
+          const bool shared = TopExp::CommonVertex(TopoDS::Edge(x.edge_map(static_cast<int>(a.edge))),
+                                                   TopoDS::Edge(x.edge_map(static_cast<int>(b.edge))), common);
+          BOOST_TEST(shared);
+          const double tolerance = shared ? 2 * BRep_Tool::Tolerance(common) : 0.0;
+          BOOST_TEST(norm(end - start) <= tolerance + 1e-12 * size);
+          gap = std::max(gap, norm(end - start));
+        }
+      BOOST_TEST_MESSAGE(file.filename().string() << ": " << m.units << ", " << m.faces << " faces, " << m.edges
+                         << " edges, " << m.curves.size() << " curves, " << m.skipped.size() << " skipped, "
+                         << m.wires.size() << " wires; worst distance to OCCT " << worst / size
+                         << " of the size; largest gap in a wire " << gap / size << " of the size");
+    }
+  }
+}
+
+// Units as the files declare them (checked against their text: fuselage.stp
+// CONVERSION_BASED_UNIT('FOOT'), as1_proe_analytic.stp ('INCH'), spaceship_s1_alias.stp
+// SI_UNIT(.CENTI.,.METRE.), t4m_prostep.stp SI_UNIT($,.METRE.), surf114.igs unit flag 1,
+// dtmb5415_hull.igs unit flag 6).
+BOOST_AUTO_TEST_CASE(length_units_are_the_files_own) {
+  const std::map<std::string, std::string> units{{"fuselage.stp", "ft"},        {"as1_proe_analytic.stp", "inch"},
+                                                 {"spaceship_s1_alias.stp", "cm"}, {"t4m_prostep.stp", "m"},
+                                                 {"surf114.igs", "inch"},        {"dtmb5415_hull.igs", "m"},
+                                                 {"occt_screw.stp", "mm"},       {"rhino_free_curves.igs", "mm"}};
+  for (const auto& [file, unit] : units) BOOST_TEST(occt::read_model((real_dir / file).string()).units == unit, file);
+}
+
+BOOST_AUTO_TEST_CASE(names_come_from_the_file) {
+  // Rhino writes a name property (406 form 15) per curve; Alias names every STEP edge curve.
+  const occt::Model rhino = occt::read_model((real_dir / "rhino_free_curves.igs").string());
+  const std::string rhino_text = slurp(real_dir / "rhino_free_curves.igs");
+  BOOST_TEST(rhino.curves.size() == 6u);
+  for (const auto& c : rhino.curves) {
+    BOOST_TEST(!c.name.empty());
+    BOOST_TEST(rhino_text.find(c.name) != std::string::npos, c.name);
+  }
+  const occt::Model alias = occt::read_model((real_dir / "key_k1_alias.stp").string());
+  const std::string alias_text = slurp(real_dir / "key_k1_alias.stp");
+  std::size_t named = 0;
+  for (const auto& c : alias.curves)
+    if (!c.name.empty()) {
+      ++named;
+      BOOST_TEST(alias_text.find("'" + c.name + "'") != std::string::npos, c.name);
+    }
+  BOOST_TEST(named == alias.curves.size());
+}
+
+BOOST_AUTO_TEST_CASE(raw_reading_skips_the_healing) {
+  // b1_euclid.stp has 1161 EDGE_CURVE and 414 ADVANCED_FACE entities (counted in its text);
+  // OCCT's healing adds a face and 17 edges.
+  const std::string file = (real_dir / "b1_euclid.stp").string();
+  const std::string text = slurp(file);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+    return n;
+  };
+  occt::ReadOptions raw;
+  raw.heal = false;
+  const occt::Model r = occt::read_model(file, raw);
+  BOOST_TEST(r.edges == count("EDGE_CURVE("));
+  BOOST_TEST(r.faces == count("ADVANCED_FACE("));
+  const occt::Model healed = occt::read_model(file);
+  BOOST_TEST(healed.edges > r.edges);
+  BOOST_TEST(healed.faces == r.faces + 1);
+  // Raw reading leaves OCCT's own readers healing as before.
+  BOOST_TEST(std::string(Interface_Static::CVal("read.step.sequence")) == "FromSTEP");
+}
+
+BOOST_AUTO_TEST_CASE(a_model_becomes_a_document) {
+  const occt::Model m = occt::read_model((real_dir / "occt_screw.stp").string());
+  const DocumentOf<3> doc = occt::to_document(m);
+  BOOST_TEST(doc.units == "mm");
+  BOOST_REQUIRE(doc.curves.size() == m.curves.size());
+  for (std::size_t i = 0; i < m.curves.size(); ++i) {
+    const auto& b = std::get<BSpline<3>>(doc.curves[i].curve);
+    BOOST_TEST((b.poles() == m.curves[i].curve.poles()));
+    BOOST_TEST((b.knots() == m.curves[i].curve.knots()));
+    BOOST_TEST((b.weights() == m.curves[i].curve.weights()));
+  }
+  const auto chains = doc.resolve_wires();
+  BOOST_REQUIRE(chains.size() == m.wires.size());
+  for (std::size_t w = 0; w < chains.size(); ++w) {
+    BOOST_TEST((chains[w] == m.wires[w].curves));
+    BOOST_TEST((doc.wires[w].reversed == m.wires[w].reversed));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_progress_bar_goes_to_stderr) {
+  const std::string log = temp_file("stderr.txt", "");
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  BOOST_REQUIRE(std::freopen(log.c_str(), "w", stderr) != nullptr);
+  occt::ReadOptions options;
+  options.progress_bar = true;
+  const occt::Model m = occt::read_model((real_dir / "occt_hammer.igs").string(), options);
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  const std::string shown = slurp(log);
+  fs::remove(log);
+  BOOST_TEST(m.curves.size() == 208u);
+  BOOST_TEST(shown.find("reading occt_hammer.igs [") != std::string::npos, shown);
+  BOOST_TEST(shown.find("100%") != std::string::npos, shown);
+}
+
+BOOST_AUTO_TEST_CASE(bad_files_say_what_is_wrong) {
+  const auto read = [](const std::string& path) { return error_message([&] { occt::read_model(path); }); };
+  BOOST_TEST(read("/nonexistent/x.stp") == "/nonexistent/x.stp: no such file");
+  const fs::path dir = fs::temp_directory_path() / ("castel_test_occt_model_dir_" + std::to_string(::getpid()) + ".stp");
+  fs::create_directories(dir);
+  BOOST_TEST(read(dir.string()) == dir.string() + ": is a directory, not a file");
+  fs::remove(dir);
+  const std::string empty = temp_file("empty.stp", "");
+  BOOST_TEST(read(empty) == empty + ": is empty");
+  BOOST_TEST(read("curves.dxf") == "curves.dxf: unknown file type '.dxf': OCCT files are .stp .step .igs .iges .brep");
+
+  std::mt19937 rng(7);
+  std::string noise(4000, '\0');
+  for (auto& ch : noise) ch = static_cast<char>(rng() & 0xff);
+  for (const char* ext : {"stp", "igs", "brep"}) {
+    const std::string f = temp_file(std::string("noise.") + ext, noise);
+    const std::string msg = read(f);
+    BOOST_TEST(msg.rfind(f + ": ", 0) == 0u, msg);
+    BOOST_TEST(msg.find("OCCT") != std::string::npos, msg);
+    fs::remove(f);
+  }
+  // Truncated in the middle of its data section.
+  const std::string screw = slurp(real_dir / "occt_screw.stp");
+  const std::string cut = temp_file("cut.stp", screw.substr(0, screw.size() / 2));
+  BOOST_TEST_MESSAGE("truncated STEP: " << read(cut));
+  BOOST_TEST(read(cut).rfind(cut + ": ", 0) == 0u);
+  // Well-formed, but with nothing to transfer.
+  const std::string nothing = temp_file("nothing.stp",
+      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('a','',(''),(''),'','','');\n"
+      "FILE_SCHEMA(('AUTOMOTIVE_DESIGN'));\nENDSEC;\nDATA;\n#1=CARTESIAN_POINT('',(0.,0.,0.));\nENDSEC;\nEND-ISO-10303-21;\n");
+  BOOST_TEST(read(nothing) == nothing + ": the file holds no shape that OCCT can transfer");
+  for (const auto& f : {empty, cut, nothing}) fs::remove(f);
+}
