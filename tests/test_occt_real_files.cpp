@@ -156,14 +156,7 @@ struct FileReport {
 // Compares one curve with castel's conversion of it; errors go to the report and to
 // BOOST_TEST with the edge and parameter at fault.
 void check_curve(const Handle(Geom_BSplineCurve)& g, std::size_t edge, FileReport& report) {
-  BSpline<3> c = [&] {
-    try {
-      return occt::from_occt(g);
-    } catch (const Error& e) {
-      BOOST_ERROR("edge " << edge << ": from_occt refused the curve: " << e.what());
-      throw;
-    }
-  }();
+  const BSpline<3> c = occt::from_occt(g);  // a castel::Error goes to check_file
   const int p = c.degree();
   ++report.curves;
   ++report.degrees[p];
@@ -328,8 +321,8 @@ void check_file(const fs::path& path) {
       kept.push_back(g);
       try {
         check_curve(g, static_cast<std::size_t>(e), report);
-      } catch (const Error&) {
-        // reported by check_curve
+      } catch (const Error& error) {
+        BOOST_ERROR("edge " << e << ": castel refused the curve: " << error.what());
       }
     }
     const auto done = std::chrono::steady_clock::now();
