@@ -55,11 +55,10 @@
 // A4.2; its own rounding is about p 2^-64 relative, 1e-18) decides: castel must be within
 // the limit of it everywhere, and OCCT must be the one further from it.
 //
-// The derivatives do not depend on where the curve lies, so D1..D3 are also measured
-// against S alone. castel's basis-function sum (A2.3) multiplies whole coordinates, so
-// there its error grows with |coordinate| / S (1e-8 on napa_hull_patches.igs, whose small
-// curves lie far from the origin); the same evaluation about the curve's box centre is
-// within 1e-14 of S on every file. The test asserts the latter and warns on the former.
+// The derivatives do not depend on where the curve lies, so D1..D3 are also held to 1e-12
+// of S alone. (castel's basis-function sum once multiplied whole coordinates, and its error
+// grew with |coordinate| / S: 4e-8 on napa_hull_patches.igs, whose small curves lie far
+// from the origin; it now sums about the span's first pole.)
 
 using namespace castel;
 namespace fs = std::filesystem;
@@ -148,9 +147,8 @@ struct FileReport {
   std::array<Worst, 4> castel_occt, castel_exact, occt_exact;
   std::size_t occt_overruled = 0;  // samples where castel and OCCT differ by more than the limit
   std::array<Worst, 4> unexplained;  // ... and castel is not the closer one to the reference
-  // D1..D3 relative to S alone (the derivatives do not depend on where the curve lies):
-  // castel as it is, and castel on the curve moved to the centre of its box.
-  std::array<Worst, 4> castel_invariant, local_invariant;
+  // D1..D3 relative to S alone (the derivatives do not depend on where the curve lies).
+  std::array<Worst, 4> castel_invariant;
 };
 
 // Compares one curve with castel's conversion of it; errors go to the report and to
@@ -189,12 +187,6 @@ void check_curve(const Handle(Geom_BSplineCurve)& g, std::size_t edge, FileRepor
   double largest = 0;
   for (const auto& P : c.poles()) largest = std::max(largest, max_abs(P));
   const double resolved = std::max(size, largest / 512);
-  // The same curve about the centre of its box, for the translation-invariant measure.
-  const Box<3> box = bounding_box(c);
-  const Vec3 centre = 0.5 * (box.min + box.max);
-  std::vector<Vec3> moved = c.poles();
-  for (auto& P : moved) P -= centre;
-  const BSpline<3> local(p, c.knots(), moved, c.weights(), c.is_periodic());
   const auto& u = c.knots();
   for (int i = g->FirstUKnotIndex(); i < g->LastUKnotIndex(); ++i) {
     const double a = g->Knot(i), b = g->Knot(i + 1);
@@ -212,8 +204,6 @@ void check_curve(const Handle(Geom_BSplineCurve)& g, std::size_t edge, FileRepor
         return;
       }
       const auto d = c.derivatives(t, 3, Extrapolation::error, side);
-      auto l = local.derivatives(t, 3, Extrapolation::error, side);
-      l[0] += centre;
       const auto o = test::occt_local_d3(g, t, i);
       const auto r = long_double_derivatives(c, t, s);
       ++report.samples;
@@ -233,7 +223,6 @@ void check_curve(const Handle(Geom_BSplineCurve)& g, std::size_t edge, FileRepor
         }
         if (k > 0) {
           report.castel_invariant[k].update(distance(d[k], r[k]) * scale / size, t, edge);
-          report.local_invariant[k].update(distance(l[k], r[k]) * scale / size, t, edge);
         }
       }
     }
@@ -337,8 +326,7 @@ void check_file(const fs::path& path) {
                        << " samples; worst error / size D0..D3: castel-OCCT " << format_worst(report.castel_occt)
                        << ", castel-exact " << format_worst(report.castel_exact) << ", OCCT-exact "
                        << format_worst(report.occt_exact) << "; translation-invariant D1..D3: castel "
-                       << format_worst(report.castel_invariant) << ", castel about the box centre "
-                       << format_worst(report.local_invariant) << "; OCCT overruled at " << report.occt_overruled
+                       << format_worst(report.castel_invariant) << "; OCCT overruled at " << report.occt_overruled
                        << " (sample, order) pairs; read " << ms(read - start) << " ms, checked "
                        << ms(done - read) << " ms");
     for (std::size_t k = 0; k < 4; ++k) {
@@ -349,12 +337,9 @@ void check_file(const fs::path& path) {
       BOOST_TEST(x.value == 0.0, "D" << k << " of castel and OCCT differ by " << x.value << " of the size at t = "
                                      << x.t << " on edge " << x.edge << ", and OCCT is not the further from exact");
       if (k == 0) continue;
-      const Worst& m = report.local_invariant[k];
-      BOOST_TEST(m.value <= limit, "D" << k << " of castel about the box centre is " << m.value
-                                       << " of the size from the exact value at t = " << m.t << " on edge " << m.edge);
       const Worst& v = report.castel_invariant[k];
-      BOOST_WARN_MESSAGE(v.value <= limit, "D" << k << " of castel is " << v.value << " of S (not S0) from the exact value at t = "
-                                               << v.t << " on edge " << v.edge << ": the curve lies far from the origin");
+      BOOST_TEST(v.value <= limit, "D" << k << " of castel is " << v.value << " of S (not S0) from the exact value at t = "
+                                       << v.t << " on edge " << v.edge);
     }
   }
 }

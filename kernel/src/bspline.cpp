@@ -218,18 +218,24 @@ std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation polic
   const auto basis = basis_function_derivatives(span, t, degree_, k, knots_);
   const std::size_t first = static_cast<std::size_t>(span - degree_);
   const auto K = static_cast<std::size_t>(k);
+  // Summed about the span's first pole: the same curve (the basis sums to 1, its derivatives
+  // to 0), but the rounding scales with the span's size, not with the distance of the curve
+  // from the origin (a small curve far out keeps its derivatives' digits).
+  const Vec<D> origin = poles_[first];
+  std::vector<Vec<D>> d(K + 1);
   if (!is_rational()) {
-    std::vector<Vec<D>> d(K + 1);
     for (std::size_t j = 0; j <= K; ++j)
       for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
-        d[j] += basis[j][r] * poles_[first + r];
-    return d;
+        d[j] += basis[j][r] * (poles_[first + r] - origin);
+  } else {
+    std::vector<Vec<D + 1>> h(K + 1);
+    for (std::size_t j = 0; j <= K; ++j)
+      for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
+        h[j] += basis[j][r] * lift<D>(poles_[first + r] - origin, weights_[first + r]);
+    d = rational_derivatives<D>(h);
   }
-  std::vector<Vec<D + 1>> h(K + 1);
-  for (std::size_t j = 0; j <= K; ++j)
-    for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
-      h[j] += basis[j][r] * lift<D>(poles_[first + r], weights_[first + r]);
-  return rational_derivatives<D>(h);
+  d[0] += origin;
+  return d;
 }
 
 template <int D>

@@ -1,10 +1,20 @@
-# The castel command-line tool.
+# The castel command-line tool. STEP, IGES and BREP files need the OCCT adapter; without it
+# the tool reads and writes curve documents only (model_input.cpp is left out).
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB CASTEL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(NOT TARGET castel_occt)
+  list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "model_input\\.cpp$")
+endif()
 add_executable(castel ${CASTEL_CLI_SOURCES})
 target_link_libraries(castel PRIVATE castel::kernel castel::json CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json castel_warnings)
+if(TARGET castel_occt)
+  target_link_libraries(castel PRIVATE castel::occt)
+  target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_OCCT=1)
+else()
+  target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_OCCT=0)
+endif()
 install(TARGETS castel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 // castel convert IN OUT [--to bspline|bezier] [--tol X]: every curve in its canonical form.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <set>
 #include <string>
@@ -8,7 +9,6 @@
 #include "castel/canonical_conversion.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
-#include "castel/json/document_json.hpp"
 #include "commands.hpp"
 #include "input.hpp"
 
@@ -20,6 +20,7 @@ struct ConvertOptions {
   std::string input, output;
   std::string to = "bspline";
   double tol = -1.0;  // < 0: exact conversions only, no knot removal
+  InputOptions input_options;
 };
 
 template <int D>
@@ -85,7 +86,7 @@ DocumentOf<D> convert(const DocumentOf<D>& in, const ConvertOptions& o, std::str
       if (!wire_names.insert(base).second)
         throw Error(who + ": the wire of its pieces would be named " + base +
                     ", which another wire has; rename one of them");
-      Wire w{base, {}};
+      Wire w{base, {}, {}};
       for (std::size_t index : placed[i]) w.curves.emplace_back(index);
       out.wires.push_back(std::move(w));
     }
@@ -93,12 +94,20 @@ DocumentOf<D> convert(const DocumentOf<D>& in, const ConvertOptions& o, std::str
                           converted.pieces.size() == 1 ? "" : "s");
   }
   // Wires of the input name the converted curves by index: a curve cut into pieces
-  // contributes all its pieces in order.
+  // contributes all its pieces in order, or in reverse order, each reversed, where the
+  // wire runs the curve reversed.
   const auto chains = in.resolve_wires();
   for (std::size_t w = 0; w < chains.size(); ++w) {
-    Wire wire{in.wires[w].name, {}};
-    for (std::size_t i : chains[w])
-      for (std::size_t index : placed[i]) wire.curves.emplace_back(index);
+    Wire wire{in.wires[w].name, {}, {}};
+    for (std::size_t j = 0; j < chains[w].size(); ++j) {
+      const auto& pieces = placed[chains[w][j]];
+      const bool reversed = !in.wires[w].reversed.empty() && in.wires[w].reversed[j];
+      for (std::size_t k = 0; k < pieces.size(); ++k) {
+        wire.curves.emplace_back(reversed ? pieces[pieces.size() - 1 - k] : pieces[k]);
+        wire.reversed.push_back(reversed);
+      }
+    }
+    if (std::find(wire.reversed.begin(), wire.reversed.end(), true) == wire.reversed.end()) wire.reversed.clear();
     out.wires.push_back(std::move(wire));
   }
   return out;
@@ -110,19 +119,22 @@ Action add_convert(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* sub = app.add_subcommand(
       "convert", "Write every curve in its canonical form: one B-spline each, or Bezier pieces");
-  sub->add_option("IN", o->input, "curve document (.json)")->required();
-  sub->add_option("OUT", o->output, "output curve document (.json), '-' for standard output")->required();
+  sub->add_option("IN", o->input, "curve document (.json), STEP, IGES or BREP file")->required();
+  sub->add_option("OUT", o->output,
+                  "output curve document (.json; '-' for standard output) or STEP, IGES, BREP file")
+      ->required();
+  sub->add_flag("--raw", o->input_options.raw, "read STEP and IGES without OCCT's shape healing");
   sub->add_option("--to", o->to, "bspline (default) or bezier")->check(CLI::IsMember({"bspline", "bezier"}));
   sub->add_option("--tol", o->tol,
                   "allowed change of each curve in model units: inexact conversions must stay within "
                   "it, and B-spline knots that can go within it are removed (default: exact only)")
       ->check(CLI::NonNegativeNumber);
   return [o]() {
-    require_json_output(o->output, "convert");
-    const Document in = read_input(o->input);
+    require_document_output(o->output, "convert", true);
+    const Document in = read_input(o->input, o->input_options);
     std::string report;
     const Document out = std::visit([&](const auto& d) -> Document { return convert(d, *o, report); }, in);
-    write_output(o->output, json::write_document(out));
+    write_document_output(o->output, out);
     (o->output == "-" ? std::cerr : std::cout) << report;
     return 0;
   };

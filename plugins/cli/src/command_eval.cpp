@@ -25,6 +25,7 @@ struct EvalOptions {
   std::string format = "json";
   std::string extrapolate = "error";
   std::string output;
+  InputOptions input;
 };
 
 struct Sample {
@@ -128,7 +129,8 @@ std::string as_csv(const std::vector<CurveSamples>& all, int derivs, int dim) {
 Action add_eval(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* sub = app.add_subcommand("eval", "Evaluate curves: points and derivatives at given parameters");
-  sub->add_option("FILE", o->file, "curve document (.json)")->required();
+  sub->add_option("FILE", o->file, "curve document (.json), STEP, IGES or BREP file")->required();
+  sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
   auto* at = sub->add_option("--at", o->at, "parameters, comma-separated: --at 0,0.5,1")->delimiter(',');
   auto* n = sub->add_option("--n", o->n, "N parameters evenly spaced over each curve's domain, ends included")
                 ->check(CLI::Range(2, 10'000'000));
@@ -145,7 +147,7 @@ Action add_eval(CLI::App& app) {
   sub->add_option("-o,--output", o->output, "write to this file instead of standard output");
   return [o, at, n]() {
     if (at->count() == 0 && n->count() == 0) throw Error("eval needs --at T[,T...] or --n N");
-    const Document doc = read_input(o->file);
+    const Document doc = read_input(o->file, o->input);
     const int dim = doc.index() == 0 ? 2 : 3;
     const auto samples = std::visit([&](const auto& d) { return evaluate_document(d, *o); }, doc);
     write_output(o->output, o->format == "csv" ? as_csv(samples, o->derivs, dim) : as_json(samples, o->derivs));

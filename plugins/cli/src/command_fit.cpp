@@ -87,7 +87,7 @@ Action add_fit(CLI::App& app) {
   tol->excludes(poles);
   sub->add_option("--parametrization", o->parametrization, "uniform, chord (default) or centripetal")
       ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
-  sub->add_option("-o,--output", o->output, "output curve document (.json), '-' for standard output")
+  sub->add_option("-o,--output", o->output, "output curve document (.json, or .stp .igs .brep), '-' for standard output")
       ->required();
   sub->add_option("--name", o->name, "name of the fitted curve (default fit)");
   sub->add_option("--format", o->format, "report as text (default) or json")
@@ -97,7 +97,7 @@ Action add_fit(CLI::App& app) {
       throw Error("fit needs one of --interpolate, --tol X, --poles N");
     if (tol->count() > 0 && !(std::isfinite(o->tol) && o->tol > 0))
       throw Error("--tol " + fmt_number(o->tol) + " must be a finite number > 0");
-    require_json_output(o->output, "fit");
+    require_document_output(o->output, "fit", true);
     const auto set = read_points(o->points);
     std::string text;
     const Document doc = std::visit(
@@ -125,7 +125,7 @@ Action add_fit(CLI::App& app) {
           return out;
         },
         set);
-    write_output(o->output, json::write_document(doc));
+    write_document_output(o->output, doc);
     (o->output == "-" ? std::cerr : std::cout) << text;
     return 0;
   };

@@ -1,5 +1,7 @@
 #include "input.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -8,6 +10,11 @@
 
 #include "castel/error.hpp"
 #include "castel/json/document_json.hpp"
+#if CASTEL_CLI_WITH_OCCT
+#include "castel/occt/file_writing.hpp"
+#include "castel/occt/model.hpp"
+#include "model_input.hpp"
+#endif
 
 namespace castel::cli {
 
@@ -23,20 +30,54 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+#if !CASTEL_CLI_WITH_OCCT
+[[noreturn]] void no_occt(const std::string& path) {
+  throw Error(path + ": ." + lower_extension(path) +
+              " files need the OCCT adapter, which this build of castel does not have (CASTEL_WITH_OCCT=OFF)");
+}
+#endif
+
 }  // namespace
 
-Document read_input(const std::string& path) {
+bool is_occt_file(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == "json") return json::read_document_file(path);
-  if (ext == "stp" || ext == "step" || ext == "igs" || ext == "iges" || ext == "brep")
-    throw Error(path + ": reading ." + ext + " files needs the OCCT adapter, which this build of castel does not have yet");
-  throw Error(path + ": unknown file type '." + ext +
-              "': castel reads .json curve documents (and, with the OCCT adapter, .stp .step .igs .iges .brep)");
+  return ext == "stp" || ext == "step" || ext == "igs" || ext == "iges" || ext == "brep";
 }
 
-void require_json_output(const std::string& path, const std::string& command) {
-  if (path != "-" && lower_extension(path) != "json")
-    throw Error(path + ": " + command + " writes curve documents (.json)");
+Document read_input(const std::string& path, const InputOptions& options) {
+  const std::string ext = lower_extension(path);
+  if (ext == "json") return json::read_document_file(path);
+  if (is_occt_file(path)) {
+#if CASTEL_CLI_WITH_OCCT
+    const occt::Model model = read_model_input(path, options);
+    report_model_notes(model);
+    return occt::to_document(model);
+#else
+    (void)options;
+    no_occt(path);
+#endif
+  }
+  throw Error(path + ": unknown file type '." + ext +
+              "': castel reads .json curve documents and .stp .step .igs .iges .brep files");
+}
+
+void require_document_output(const std::string& path, const std::string& command, bool files_too) {
+  if (path == "-" || lower_extension(path) == "json") return;
+  if (files_too && is_occt_file(path)) {
+#if !CASTEL_CLI_WITH_OCCT
+    no_occt(path);
+#endif
+    return;
+  }
+  throw Error(path + ": " + command + " writes curve documents (.json" +
+              (files_too ? ", .stp .step .igs .iges .brep)" : ")"));
+}
+
+void write_document_output(const std::string& path, const Document& doc) {
+#if CASTEL_CLI_WITH_OCCT
+  if (is_occt_file(path)) return occt::write_file(path, doc);
+#endif
+  write_output(path, json::write_document(doc));
 }
 
 void write_output(const std::string& path, const std::string& text) {

@@ -1,4 +1,6 @@
-// Reading the FILE arguments of the castel commands: the extension decides the format.
+// Reading the FILE arguments of the castel commands and writing their outputs: the
+// extension decides the format (.json curve documents; .stp .step .igs .iges .brep through
+// the OCCT adapter when castel is built with it).
 #pragma once
 
 #include <string>
@@ -7,13 +9,24 @@
 
 namespace castel::cli {
 
-/// A curve document from a .json file; STEP, IGES and BREP need the OCCT adapter, which
-/// this build does not have yet: that, and any other extension, is a castel::Error.
-Document read_input(const std::string& path);
+struct InputOptions {
+  bool raw = false;  // STEP/IGES without OCCT's shape healing
+};
 
-/// Commands that write curve documents take OUT as .json or '-' (standard output); anything
-/// else is a castel::Error saying that `command` writes .json.
-void require_json_output(const std::string& path, const std::string& command);
+/// True for the extensions the OCCT adapter reads and writes.
+bool is_occt_file(const std::string& path);
+
+/// A curve document from a .json file, or from a STEP, IGES or BREP file (one B-spline per
+/// edge, the file's wires and unit; OCCT's messages and skipped edges summed up on stderr).
+/// Anything else is a castel::Error.
+Document read_input(const std::string& path, const InputOptions& options = {});
+
+/// Commands that write curve documents take OUT as .json, '-' (standard output as JSON), or,
+/// when `files_too`, a STEP, IGES or BREP file; anything else is a castel::Error.
+void require_document_output(const std::string& path, const std::string& command, bool files_too);
+
+/// Writes a document to OUT as require_document_output allowed.
+void write_document_output(const std::string& path, const Document& doc);
 
 /// Where a command's output goes: a file when `path` is set, else standard output.
 void write_output(const std::string& path, const std::string& text);

@@ -1,0 +1,17 @@
+// STEP, IGES and BREP files for the commands (only in a build with the OCCT adapter).
+#pragma once
+
+#include <string>
+
+#include "castel/occt/model.hpp"
+#include "input.hpp"
+
+namespace castel::cli {
+
+/// read_model with a progress bar when stderr is a terminal.
+occt::Model read_model_input(const std::string& path, const InputOptions& options);
+
+/// One line on stderr when OCCT had messages or edges gave no curve: `castel info` lists them.
+void report_model_notes(const occt::Model& model);
+
+}  // namespace castel::cli
