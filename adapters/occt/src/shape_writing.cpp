@@ -1,0 +1,212 @@
+#include "shape_writing.hpp"
+
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepLib.hxx>
+#include <BRep_Builder.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <gp_Pnt.hxx>
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "castel/canonical_conversion.hpp"
+#include "castel/error.hpp"
+#include "castel/format.hpp"
+#include "castel/occt/bspline_conversion.hpp"
+#include "exact_real_writing.hpp"
+#include "occt_guard.hpp"
+
+namespace castel::occt::detail {
+namespace {
+
+template <int D>
+std::vector<Vec<3>> lifted(const std::vector<Vec<D>>& poles) {
+  std::vector<Vec<3>> out;
+  out.reserve(poles.size());
+  for (const auto& p : poles) {
+    Vec<3> q{};  // z = 0 for 2D curves
+    for (int k = 0; k < D; ++k) q[k] = p[k];
+    out.push_back(q);
+  }
+  return out;
+}
+
+template <int D>
+BSpline<3> lifted(const BSpline<D>& c) {
+  return BSpline<3>(c.degree(), c.knots(), lifted(c.poles()), c.weights(), c.is_periodic());
+}
+
+// A Bezier curve is the B-spline on [0, 1] with both ends of multiplicity degree + 1: exact.
+template <int D>
+BSpline<3> as_bspline_3d(const Bezier<D>& c) {
+  if (c.degree() < 1) throw Error("a Bezier curve of degree 0 (one point) has no edge");
+  std::vector<double> knots(static_cast<std::size_t>(c.degree()) + 1, 0.0);
+  knots.resize(2 * knots.size(), 1.0);
+  return BSpline<3>(c.degree(), std::move(knots), lifted(c.poles()), c.weights());
+}
+
+template <int D>
+BSpline<3> as_bspline_3d(const BSpline<D>& c) { return lifted(c); }
+
+// The barycentric interpolant through its Bezier form; as_bspline measures that error.
+template <int D>
+BSpline<3> as_bspline_3d(const Lagrange<D>& c) {
+  return lifted(as_bspline(CanonicalCurve<D>(c)).curve);
+}
+
+std::string curve_label(std::size_t i, const std::string& name) {
+  std::string s = fmt_index("curves", i);
+  if (!name.empty()) s += " '" + name + "'";
+  return s;
+}
+
+template <int D>
+void add_curves(const DocumentOf<D>& doc, DocumentShapes& out) {
+  for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+    const auto& dc = doc.curves[i];
+    out.labels.push_back(curve_label(i, dc.name));
+    out.names.push_back(dc.name);
+    try {
+      out.curves.push_back(std::visit([](const auto& c) { return as_bspline_3d(c); }, dc.curve));
+      out.occt_curves.push_back(to_occt(out.curves.back()));
+    } catch (const Error& e) {
+      throw Error(out.labels.back() + ": " + e.what());
+    }
+  }
+  out.wire_curves = doc.resolve_wires();
+  for (std::size_t w = 0; w < doc.wires.size(); ++w) {
+    out.wire_names.push_back(doc.wires[w].name);
+    std::vector<bool> reversed = doc.wires[w].reversed;
+    reversed.resize(out.wire_curves[w].size(), false);
+    out.wire_reversed.push_back(std::move(reversed));
+  }
+}
+
+// Endpoints 2i (start) and 2i + 1 (end) of curve i, merged into shared vertices.
+struct EndpointSets {
+  std::vector<std::size_t> parent;
+  std::size_t find(std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void join(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+};
+
+// Builds the edges so that the ends a wire runs from one curve into the next, and the two
+// ends of a closed curve, are one vertex when they lie within BRepLib::Precision()
+// (Precision::Confusion(), 1e-7 model units); the vertex sits at the first of its points,
+// its tolerance covering all of them.
+void build_edges(DocumentShapes& s) {
+  const std::size_t n = s.curves.size();
+  std::vector<gp_Pnt> ends(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& c = s.occt_curves[i];
+    ends[2 * i] = c->Value(c->FirstParameter());
+    ends[2 * i + 1] = c->Value(c->LastParameter());
+  }
+  const double precision = BRepLib::Precision();
+  EndpointSets sets{std::vector<std::size_t>(2 * n)};
+  std::iota(sets.parent.begin(), sets.parent.end(), std::size_t{0});
+  auto near = [&](std::size_t a, std::size_t b) { return ends[a].Distance(ends[b]) <= precision; };
+  for (std::size_t i = 0; i < n; ++i)
+    if (near(2 * i, 2 * i + 1)) sets.join(2 * i, 2 * i + 1);
+  for (std::size_t w = 0; w < s.wire_curves.size(); ++w) {
+    const auto& cs = s.wire_curves[w];
+    auto run_start = [&](std::size_t k) { return 2 * cs[k] + (s.wire_reversed[w][k] ? 1 : 0); };
+    auto run_end = [&](std::size_t k) { return 2 * cs[k] + (s.wire_reversed[w][k] ? 0 : 1); };
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      const std::size_t next = (k + 1) % cs.size();
+      if (next == 0 && cs.size() < 2) break;
+      if (near(run_end(k), run_start(next))) sets.join(run_end(k), run_start(next));
+    }
+  }
+  std::vector<TopoDS_Vertex> vertex(2 * n);
+  std::vector<double> tolerance(2 * n, precision);
+  for (std::size_t a = 0; a < 2 * n; ++a) {
+    const std::size_t r = sets.find(a);
+    tolerance[r] = std::max(tolerance[r], ends[a].Distance(ends[r]) * (1 + 1e-9));
+  }
+  BRep_Builder builder;
+  for (std::size_t a = 0; a < 2 * n; ++a) {
+    const std::size_t r = sets.find(a);
+    if (vertex[r].IsNull()) builder.MakeVertex(vertex[r], ends[r], tolerance[r]);
+    vertex[a] = vertex[r];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& c = s.occt_curves[i];
+    BRepBuilderAPI_MakeEdge make(c, vertex[2 * i], vertex[2 * i + 1], c->FirstParameter(),
+                                 c->LastParameter());
+    if (!make.IsDone())
+      throw Error(s.labels[i] + ": OCCT cannot make an edge of it (BRepBuilderAPI_EdgeError " +
+                  std::to_string(static_cast<int>(make.Error())) + ")");
+    s.edges.push_back(make.Edge());
+  }
+}
+
+void build_wires(DocumentShapes& s) {
+  BRep_Builder builder;
+  for (std::size_t w = 0; w < s.wire_curves.size(); ++w) {
+    TopoDS_Wire wire;
+    builder.MakeWire(wire);
+    for (std::size_t k = 0; k < s.wire_curves[w].size(); ++k) builder.Add(wire, wire_edge(s, w, k));
+    s.wires.push_back(wire);
+  }
+  builder.MakeCompound(s.compound);
+  for (const auto& e : s.edges) builder.Add(s.compound, e);
+  for (const auto& w : s.wires) builder.Add(s.compound, w);
+}
+
+void check_real(double x, const std::string& file, const std::string& label,
+                const std::string& what) {
+  if (!exactly_printable(x))
+    throw Error(file + ": " + label + ": " + what + " = " + fmt_number(x) +
+                " cannot be written exactly (OCCT prints it as " + printed_real(x) +
+                "; a real below 1e-99 or from 1e100 in magnitude must read back from 16 digits)");
+}
+
+}  // namespace
+
+TopoDS_Edge wire_edge(const DocumentShapes& s, std::size_t w, std::size_t k) {
+  const TopoDS_Edge& e = s.edges[s.wire_curves[w][k]];
+  return s.wire_reversed[w][k] ? TopoDS::Edge(e.Reversed()) : e;
+}
+
+DocumentShapes document_shapes(const Document& doc) {
+  DocumentShapes s;
+  std::visit(
+      [&](const auto& d) {
+        s.units = d.units;
+        add_curves(d, s);
+      },
+      doc);
+  guarded("to_occt_shape", [&] {
+    build_edges(s);
+    build_wires(s);
+  });
+  return s;
+}
+
+void check_exactly_printable(const DocumentShapes& s, const std::string& file) {
+  for (std::size_t i = 0; i < s.curves.size(); ++i) {
+    const auto& c = s.curves[i];
+    for (std::size_t j = 0; j < c.poles().size(); ++j)
+      for (int k = 0; k < 3; ++k) check_real(c.poles()[j][k], file, s.labels[i], fmt_index("poles", j) + "[" + std::to_string(k) + "]");
+    for (std::size_t j = 0; j < c.weights().size(); ++j)
+      check_real(c.weights()[j], file, s.labels[i], fmt_index("weights", j));
+    for (std::size_t j = 0; j < c.knots().size(); ++j)
+      check_real(c.knots()[j], file, s.labels[i], fmt_index("knots", j));
+    const auto& occt = s.occt_curves[i];
+    for (const double t : {occt->FirstParameter(), occt->LastParameter()}) {
+      const gp_Pnt p = occt->Value(t);
+      for (int k = 1; k <= 3; ++k)
+        check_real(p.Coord(k), file, s.labels[i], "its end point's coordinate " + std::to_string(k - 1));
+    }
+  }
+}
+
+}  // namespace castel::occt::detail

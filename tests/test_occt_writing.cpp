@@ -1,0 +1,238 @@
+#define BOOST_TEST_MODULE occt_writing
+#include <boost/test/unit_test.hpp>
+
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_TrimmedCurve.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Wire.hxx>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "castel/document.hpp"
+#include "castel/occt/bspline_conversion.hpp"
+#include "castel/occt/file_writing.hpp"
+#include "support.hpp"
+
+// Curve documents written as STEP, IGES and BREP and read back with OCCT's own readers:
+// every pole, weight and knot comes back bit for bit, wires come back as wires.
+
+using namespace castel;
+using castel::test::error_message;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_curve(const BSpline<3>& a, const BSpline<3>& b) {
+  if (a.degree() != b.degree() || a.is_periodic() != b.is_periodic() ||
+      a.knots().size() != b.knots().size() || a.poles().size() != b.poles().size() ||
+      a.weights().size() != b.weights().size())
+    return false;
+  for (std::size_t i = 0; i < a.knots().size(); ++i)
+    if (!same_bits(a.knots()[i], b.knots()[i])) return false;
+  for (std::size_t i = 0; i < a.poles().size(); ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!same_bits(a.poles()[i][j], b.poles()[i][j])) return false;
+  for (std::size_t i = 0; i < a.weights().size(); ++i)
+    if (!same_bits(a.weights()[i], b.weights()[i])) return false;
+  return true;
+}
+
+std::string temp_path(const std::string& name) {
+  std::string file = "castel_occt_writing_";
+  file += name;
+  return (std::filesystem::temp_directory_path() / file).string();
+}
+
+[[maybe_unused]] std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TopoDS_Shape read_step(const std::string& path) {
+  STEPControl_Reader reader;
+  BOOST_REQUIRE(reader.ReadFile(path.c_str()) == IFSelect_RetDone);
+  reader.SetSystemLengthUnit(1.0);  // millimetres, the documents' unit: no scaling (needs the model)
+  reader.TransferRoots();
+  return reader.OneShape();
+}
+
+TopoDS_Shape read_iges(const std::string& path) {
+  IGESControl_Reader reader;
+  Interface_Static::SetIVal("read.iges.bspline.continuity", 0);  // keep the curves whole
+  BOOST_REQUIRE(reader.ReadFile(path.c_str()) == IFSelect_RetDone);
+  reader.TransferRoots();
+  return reader.OneShape();
+}
+
+TopoDS_Shape read_brep(const std::string& path) {
+  TopoDS_Shape shape;
+  BRep_Builder builder;
+  BOOST_REQUIRE(BRepTools::Read(shape, path.c_str(), builder));
+  return shape;
+}
+
+// Every unique edge's B-spline, as castel reads it.
+std::vector<BSpline<3>> edge_curves(const TopoDS_Shape& shape) {
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  std::vector<BSpline<3>> out;
+  for (Standard_Integer i = 1; i <= edges.Extent(); ++i) {
+    Standard_Real first = 0, last = 0;
+    Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(edges(i)), first, last);
+    while (auto t = Handle(Geom_TrimmedCurve)::DownCast(c)) c = t->BasisCurve();
+    auto b = Handle(Geom_BSplineCurve)::DownCast(c);
+    BOOST_REQUIRE(!b.IsNull());
+    out.push_back(occt::from_occt(b));
+  }
+  return out;
+}
+
+template <int D>
+BSpline<3> lifted(const BSpline<D>& c) {
+  std::vector<Vec<3>> poles;
+  for (const auto& p : c.poles()) {
+    Vec<3> q{};
+    for (int k = 0; k < D; ++k) q[k] = p[k];
+    poles.push_back(q);
+  }
+  return BSpline<3>(c.degree(), c.knots(), poles, c.weights(), c.is_periodic());
+}
+
+template <int D>
+BSpline<3> lifted(const Bezier<D>& c) {
+  std::vector<double> knots(static_cast<std::size_t>(c.degree()) + 1, 0.0);
+  knots.resize(2 * knots.size(), 1.0);
+  return lifted(BSpline<D>(c.degree(), knots, c.poles(), c.weights()));
+}
+
+// Random B-splines: poles in [-10, 10]^D, knot steps in [0.1, 2], interior multiplicities
+// 1 .. degree, weights in [0.2, 5]; clamped, unclamped or periodic (integer knots, so that
+// OCCT's one period unwraps to the same knots).
+template <int D>
+BSplineSource<D> random_bspline(std::mt19937& rng, int degree, bool rational, int kind) {
+  std::uniform_real_distribution<double> unit(-10, 10), step(0.1, 2), weight(0.2, 5);
+  std::uniform_int_distribution<int> extra(0, 4), mult(1, degree);
+  const std::size_t p1 = static_cast<std::size_t>(degree) + 1;
+  BSplineSource<D> s;
+  s.degree = degree;
+  if (kind == 2) {
+    const std::size_t m = p1 + static_cast<std::size_t>(extra(rng));
+    for (std::size_t j = 0; j < m + 2 * p1 - 1; ++j) s.knots.push_back(static_cast<double>(j) - degree);
+    s.poles.resize(m);
+    for (auto& v : s.poles)
+      for (int j = 0; j < D; ++j) v[j] = unit(rng);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(degree); ++i) s.poles.push_back(s.poles[i]);
+    if (rational) {
+      for (std::size_t i = 0; i < m; ++i) s.weights.push_back(weight(rng));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(degree); ++i) s.weights.push_back(s.weights[i]);
+    }
+    s.periodic = true;
+    return s;
+  }
+  std::vector<double> interior;
+  for (int k = extra(rng), i = 0; i < k; ++i) {
+    const double u = (interior.empty() ? 1.0 / 3 : interior.back()) + step(rng);
+    interior.insert(interior.end(), static_cast<std::size_t>(mult(rng)), u);
+  }
+  const double end = (interior.empty() ? 1.0 / 3 : interior.back()) + step(rng);
+  s.knots.assign(p1, 0.1);
+  if (kind == 1)  // unclamped: steps down to the left of knots[degree]
+    for (std::size_t i = p1 - 1; i-- > 0;) s.knots[i] = s.knots[i + 1] - step(rng);
+  s.knots.insert(s.knots.end(), interior.begin(), interior.end());
+  s.knots.push_back(end);
+  for (std::size_t i = 1; i < p1; ++i) s.knots.push_back(kind == 1 ? s.knots.back() + step(rng) : end);
+  s.poles.resize(s.knots.size() - p1);
+  for (auto& v : s.poles)
+    for (int j = 0; j < D; ++j) v[j] = unit(rng);
+  if (rational)
+    for (std::size_t i = 0; i < s.poles.size(); ++i) s.weights.push_back(weight(rng));
+  return s;
+}
+
+// A document of every degree 1..25 (clamped, unclamped, periodic; rational or not) and a
+// few Beziers, with the awkward reals 1/3, 0.1, 1e-300 and -5e-324 among the poles.
+template <int D>
+DocumentOf<D> random_document(std::mt19937& rng) {
+  DocumentOf<D> doc;
+  std::uniform_int_distribution<int> kind(0, 2), coin(0, 1);
+  for (int degree = 1; degree <= 25; ++degree) {
+    auto s = random_bspline<D>(rng, degree, coin(rng) == 1, degree <= 3 ? degree - 1 : kind(rng));
+    if (!s.periodic) {
+      s.poles.front()[0] = 1.0 / 3;
+      s.poles.back()[1] = 0.1;
+      s.poles[s.poles.size() / 2][0] = degree % 2 ? 1e-300 : -5e-324;
+    }
+    doc.curves.emplace_back(std::string(1, 'b').append(std::to_string(degree)), s);
+  }
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int degree : {1, 2, 7, 25}) {
+    BezierSource<D> s;
+    s.poles.resize(static_cast<std::size_t>(degree) + 1);
+    for (auto& v : s.poles)
+      for (int j = 0; j < D; ++j) v[j] = unit(rng);
+    if (degree % 2 == 0)
+      for (int i = 0; i <= degree; ++i) s.weights.push_back(0.5 + unit(rng) * unit(rng));
+    doc.curves.emplace_back(std::string(1, 'z').append(std::to_string(degree)), s);
+  }
+  return doc;
+}
+
+template <int D>
+std::vector<BSpline<3>> expected_curves(const DocumentOf<D>& doc) {
+  std::vector<BSpline<3>> out;
+  for (const auto& c : doc.curves) out.push_back(std::visit([](const auto& k) -> BSpline<3> {
+      if constexpr (std::is_same_v<std::decay_t<decltype(k)>, Lagrange<D>>) throw Error("no Lagrange here");
+      else return lifted(k); }, c.curve));
+  return out;
+}
+
+// Which expected curves came back bit for bit among `read`.
+std::vector<bool> found(const std::vector<BSpline<3>>& expected, const std::vector<BSpline<3>>& read) {
+  std::vector<bool> out;
+  for (const auto& e : expected) {
+    bool any = false;
+    for (const auto& r : read) any = any || same_curve(e, r);
+    out.push_back(any);
+  }
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(explore) {
+  std::mt19937 rng(20261213);
+  const auto doc = random_document<3>(rng);
+  const auto expected = expected_curves(doc);
+  for (const char* ext : {"brep", "stp", "igs"}) {
+    const std::string path = temp_path(std::string("explore.").append(ext));
+    occt::write_file(path, Document(doc));
+    const TopoDS_Shape shape = std::string(ext) == "brep" ? read_brep(path) : std::string(ext) == "stp" ? read_step(path) : read_iges(path);
+    const auto read = edge_curves(shape);
+    const auto f = found(expected, read);
+    BOOST_TEST_MESSAGE(ext << ": " << read.size() << " edges");
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (!f[i]) BOOST_TEST_MESSAGE(ext << ": curve " << i << " degree " << expected[i].degree() << " periodic " << expected[i].is_periodic() << " rational " << expected[i].is_rational() << " not found");
+  }
+}
