@@ -63,7 +63,7 @@ std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / file).string();
 }
 
-[[maybe_unused]] std::string file_text(const std::string& path) {
+std::string file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -219,20 +219,88 @@ std::vector<bool> found(const std::vector<BSpline<3>>& expected, const std::vect
   return out;
 }
 
+// The text castel's writers print for x in [1e-99, 1e100): 17 significant digits.
+std::string printed(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%#.17G", x);
+  return text;
+}
+
+// Every pole, weight and knot of `c` that prints with 17 digits is in the file's text
+// (knots outside the period of a periodic curve excepted: the files hold one period).
+bool all_reals_in(const BSpline<3>& c, const std::string& text) {
+  auto in = [&](double x) {
+    const double a = std::fabs(x);
+    return a < 1e-99 || a >= 1e100 || x == 0 || text.find(printed(x)) != std::string::npos;
+  };
+  for (const auto& p : c.poles())
+    for (int k = 0; k < 3; ++k)
+      if (!in(p[k])) return false;
+  for (double w : c.weights())
+    if (!in(w)) return false;
+  const Domain d = c.domain();
+  for (double u : c.knots())
+    if (!in(u) && (!c.is_periodic() || (d.contains(u)))) return false;
+  return true;
+}
+
+// Some read curve of the same degree passes within 1e-12 (relative) of c at 33 parameters.
+bool same_shape_among(const BSpline<3>& c, const std::vector<BSpline<3>>& read) {
+  const Domain d = c.domain();
+  for (const auto& r : read) {
+    if (r.degree() != c.degree() || !(r.domain().first == d.first && r.domain().last == d.last)) continue;
+    bool near = true;
+    for (int i = 0; i <= 32 && near; ++i) {
+      const double t = d.first + d.length() * i / 32;
+      const auto a = c.evaluate(t), b = r.evaluate(t);
+      for (int k = 0; k < 3; ++k) near = near && std::fabs(a[k] - b[k]) <= 1e-12 * (1 + std::fabs(a[k]));
+    }
+    if (near) return true;
+  }
+  return false;
+}
+
+bool clamped(const BSpline<3>& c) {
+  const auto& u = c.knots();
+  const std::size_t p = static_cast<std::size_t>(c.degree());
+  return !c.is_periodic() && u[0] == u[p] && u[u.size() - 1] == u[u.size() - 1 - p];
+}
+
+template <int D>
+void check_round_trips(const DocumentOf<D>& doc, const std::string& stem) {
+  const auto expected = expected_curves(doc);
+  for (const std::string ext : {"brep", "stp", "igs"}) {
+    const std::string path = temp_path(stem + "." + ext);
+    occt::write_file(path, Document(doc));
+    const TopoDS_Shape shape = ext == "brep" ? read_brep(path) : ext == "stp" ? read_step(path) : read_iges(path);
+    const auto read = edge_curves(shape);
+    BOOST_TEST(read.size() == expected.size(), ext);
+    const auto f = found(expected, read);
+    const std::string text = file_text(path);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const auto& e = expected[i];
+      // What does not come back bit for bit, and why:
+      // - a periodic rational curve in STEP and IGES: OCCT's writers unperiodize it
+      //   (Geom_BSplineCurve::SetNotPeriodic in GeomToStep_MakeBoundedCurve and GeomToIGES),
+      //   which moves some poles by an ulp: the same shape to 1e-12;
+      // - an unclamped or periodic curve in IGES: the reader clamps every curve to its
+      //   parameter range (Segment in IGESToBRep_BasicCurve::TransferBSplineCurve): the same
+      //   shape, and the file holds castel's reals (poles and weights; knots when unclamped).
+      const bool periodic_rational = ext != "brep" && e.is_periodic() && e.is_rational();
+      if (periodic_rational || (ext == "igs" && !clamped(e)))
+        BOOST_TEST(same_shape_among(e, read), ext << ": " << doc.curves[i].name << " keeps its shape");
+      else
+        BOOST_TEST(f[i], ext << ": " << doc.curves[i].name << " comes back bit for bit");
+      if (ext == "igs" && !clamped(e) && !periodic_rational)
+        BOOST_TEST(all_reals_in(e, text), ext << ": " << doc.curves[i].name << "'s reals are in the file");
+    }
+  }
+}
+
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(explore) {
+BOOST_AUTO_TEST_CASE(random_documents_read_back_bit_for_bit) {
   std::mt19937 rng(20261213);
-  const auto doc = random_document<3>(rng);
-  const auto expected = expected_curves(doc);
-  for (const char* ext : {"brep", "stp", "igs"}) {
-    const std::string path = temp_path(std::string("explore.").append(ext));
-    occt::write_file(path, Document(doc));
-    const TopoDS_Shape shape = std::string(ext) == "brep" ? read_brep(path) : std::string(ext) == "stp" ? read_step(path) : read_iges(path);
-    const auto read = edge_curves(shape);
-    const auto f = found(expected, read);
-    BOOST_TEST_MESSAGE(ext << ": " << read.size() << " edges");
-    for (std::size_t i = 0; i < f.size(); ++i)
-      if (!f[i]) BOOST_TEST_MESSAGE(ext << ": curve " << i << " degree " << expected[i].degree() << " periodic " << expected[i].is_periodic() << " rational " << expected[i].is_rational() << " not found");
-  }
+  check_round_trips(random_document<3>(rng), "random3");
+  check_round_trips(random_document<2>(rng), "random2");
 }
