@@ -304,3 +304,126 @@ BOOST_AUTO_TEST_CASE(random_documents_read_back_bit_for_bit) {
   check_round_trips(random_document<3>(rng), "random3");
   check_round_trips(random_document<2>(rng), "random2");
 }
+
+namespace {
+
+// Three open cubic curves joined end to end (the middle one run reversed) and a wire
+// through them; 1/3 and 0.1 among the poles.
+DocumentOf<3> wired_document() {
+  DocumentOf<3> doc;
+  auto bez = [](Vec<3> a, Vec<3> b, Vec<3> c, Vec<3> d) { return BezierSource<3>{{a, b, c, d}, {}}; };
+  doc.curves.emplace_back("roof", bez({{0, 0, 0}}, {{1.0 / 3, 1, 0}}, {{2, 1, 0.1}}, {{3, 0, 0}}));
+  doc.curves.emplace_back("side", bez({{3, -3, 0}}, {{4, -2, 0}}, {{4, -1, 0}}, {{3, 0, 0}}));
+  doc.curves.emplace_back("floor", bez({{3, -3, 0}}, {{2, -4, 0}}, {{1, -4, 0}}, {{0, 0, 0}}));
+  Wire w;
+  w.name = "outline";
+  w.curves = {std::size_t{0}, std::string("side"), std::size_t{2}};
+  w.reversed = {false, true, false};
+  doc.wires.push_back(w);
+  return doc;
+}
+
+// The wires of a shape, each as its edges in connection order (BRepTools_WireExplorer
+// follows shared vertices) with their orientations.
+std::vector<std::vector<TopAbs_Orientation>> wire_orientations(const TopoDS_Shape& shape) {
+  std::vector<std::vector<TopAbs_Orientation>> out;
+  for (TopExp_Explorer ex(shape, TopAbs_WIRE); ex.More(); ex.Next()) {
+    out.emplace_back();
+    for (BRepTools_WireExplorer we(TopoDS::Wire(ex.Current())); we.More(); we.Next())
+      out.back().push_back(we.Orientation());
+  }
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(wires_become_wires_with_shared_vertices) {
+  const auto doc = wired_document();
+  const TopoDS_Shape shape = occt::to_occt_shape(Document(doc));
+  const auto wires = wire_orientations(shape);
+  BOOST_REQUIRE(wires.size() == 1u);
+  // All three edges chained through shared vertices, the middle one reversed.
+  BOOST_TEST((wires[0] == std::vector<TopAbs_Orientation>{TopAbs_FORWARD, TopAbs_REVERSED, TopAbs_FORWARD}));
+  TopTools_IndexedMapOfShape edges, vertices;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  BOOST_TEST(edges.Extent() == 3);     // the wire uses the curves' edges, not copies
+  BOOST_TEST(vertices.Extent() == 3);  // a closed triangle of curves: three shared ends
+
+  for (const std::string ext : {"brep", "stp", "igs"}) {
+    const std::string path = temp_path("wired." + ext);
+    occt::write_file(path, Document(doc));
+    const TopoDS_Shape back = ext == "brep" ? read_brep(path) : ext == "stp" ? read_step(path) : read_iges(path);
+    const auto read = wire_orientations(back);
+    BOOST_TEST(read.size() >= 1u, ext);
+    bool chained = false;  // some wire chains three edges
+    for (const auto& w : read) chained = chained || w.size() == 3u;
+    BOOST_TEST(chained, ext << " keeps the wire");
+    if (ext == "brep") BOOST_TEST((read == wires));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(step_names_units_and_decimal_points) {
+  auto doc = wired_document();
+  doc.units = "inch";
+  const std::string path = temp_path("named.step");
+  occt::write_file(path, Document(doc));
+  const std::string text = file_text(path);
+  BOOST_TEST(text.find("TRIMMED_CURVE('roof'") != std::string::npos);
+  BOOST_TEST(text.find("COMPOSITE_CURVE('outline'") != std::string::npos);
+  BOOST_TEST(text.find("0.33333333333333331") != std::string::npos);  // OCCT alone: 0.333333333333
+  BOOST_TEST(text.find("CONVERSION_BASED_UNIT('INCH'") != std::string::npos);
+  // Every real keeps its decimal point: no digits followed by an exponent without one.
+  BOOST_TEST(!std::regex_search(text, std::regex("[(,]-?[0-9]+E[-+]?[0-9]")));
+  // Inches read back as inches: the poles are not scaled.
+  STEPControl_Reader reader;
+  BOOST_REQUIRE(reader.ReadFile(path.c_str()) == IFSelect_RetDone);
+  reader.SetSystemLengthUnit(25.4);
+  reader.TransferRoots();
+  const auto read = edge_curves(reader.OneShape());
+  BOOST_TEST(found(expected_curves(doc), read) == std::vector<bool>(3, true), boost::test_tools::per_element());
+}
+
+BOOST_AUTO_TEST_CASE(iges_lines_have_80_columns) {
+  std::mt19937 rng(5);
+  const std::string path = temp_path("columns.iges");
+  occt::write_file(path, Document(random_document<3>(rng)));
+  std::ifstream in(path);
+  std::string line;
+  std::size_t lines = 0, bad = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.size() != 80 || std::string("SGDPT").find(line[72]) == std::string::npos) ++bad;
+  }
+  BOOST_TEST(lines > 100u);
+  BOOST_TEST(bad == 0u);
+  BOOST_TEST(file_text(path).find("0.33333333333333331") != std::string::npos);  // OCCT alone: 0.333333333
+}
+
+BOOST_AUTO_TEST_CASE(refusals_name_the_file_and_the_curve) {
+  auto doc = wired_document();
+  const Document d(doc);
+  BOOST_TEST(error_message([&] { occt::write_file("out.json", d); }).find("out.json: not a file castel writes") == 0u);
+  BOOST_TEST(error_message([&] { occt::write_file("/nonexistent-dir/x.stp", d); }) ==
+             "/nonexistent-dir/x.stp: cannot be opened for writing");
+  BOOST_TEST(error_message([&] { occt::write_file("/nonexistent-dir/x.BREP", d); }) ==
+             "/nonexistent-dir/x.BREP: cannot be opened for writing");
+  // A negative real below 1e-99 that needs 17 digits would overflow OCCT's char[24].
+  auto tiny = doc;
+  auto source = std::get<BezierSource<3>>(tiny.curves[1].source);
+  source.poles[1][2] = -1.2345678901234567e-300;
+  tiny.curves[1] = DocumentCurve<3>("side", source);
+  const std::string msg = error_message([&] { occt::write_file(temp_path("tiny.igs"), Document(tiny)); });
+  BOOST_TEST(msg.find("curves[1] 'side': poles[1][2] = -1.2345678901234568e-300 cannot be written exactly") != std::string::npos, msg);
+  // BREP prints with 17 digits and has no such limit.
+  BOOST_CHECK_NO_THROW(occt::write_file(temp_path("tiny.brep"), Document(tiny)));
+  // Degree 26 is above OCCT's maximum.
+  DocumentOf<2> high;
+  BezierSource<2> b;
+  for (int i = 0; i <= 26; ++i) b.poles.push_back({{double(i), double(i % 3)}});
+  high.curves.emplace_back("tall", b);
+  const std::string m26 = error_message([&] { occt::write_file("x.stp", Document(high)); });
+  BOOST_TEST(m26.find("x.stp: curves[0] 'tall': ") == 0u, m26);
+  BOOST_TEST(m26.find("exceeds OCCT's maximum degree 25") != std::string::npos, m26);
+}

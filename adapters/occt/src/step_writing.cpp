@@ -108,6 +108,9 @@ void write_step(const std::string& path, const DocumentShapes& s) {
     const StaticSetting step_unit("write.step.unit", unit.occt);
     const StaticSetting session_unit("xstep.cascade.unit", unit.occt);  // so that OCCT does not scale
     const StaticSetting one_set("write.step.assembly", "Off");  // Auto: one product per edge
+    // The model read write.step.unit when the writer made it: both its units set here.
+    writer.Model()->SetLocalLengthUnit(unit.millimetres);
+    writer.Model()->SetWriteLengthUnit(unit.millimetres);
     if (writer.Transfer(s.compound, STEPControl_GeometricCurveSet) != IFSelect_RetDone)
       throw Error(path + ": OCCT could not translate the curves to STEP");
     const Handle(StepData_StepModel) model = writer.Model();
