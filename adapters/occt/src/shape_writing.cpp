@@ -195,7 +195,9 @@ void check_exactly_printable(const DocumentShapes& s, const std::string& file) {
   for (std::size_t i = 0; i < s.curves.size(); ++i) {
     const auto& c = s.curves[i];
     for (std::size_t j = 0; j < c.poles().size(); ++j)
-      for (int k = 0; k < 3; ++k) check_real(c.poles()[j][k], file, s.labels[i], fmt_index("poles", j) + "[" + std::to_string(k) + "]");
+      for (int k = 0; k < 3; ++k)
+        check_real(c.poles()[j][k], file, s.labels[i],
+                   fmt_index("poles", j) + "[" + std::to_string(k) + "]");
     for (std::size_t j = 0; j < c.weights().size(); ++j)
       check_real(c.weights()[j], file, s.labels[i], fmt_index("weights", j));
     for (std::size_t j = 0; j < c.knots().size(); ++j)
@@ -204,7 +206,8 @@ void check_exactly_printable(const DocumentShapes& s, const std::string& file) {
     for (const double t : {occt->FirstParameter(), occt->LastParameter()}) {
       const gp_Pnt p = occt->Value(t);
       for (int k = 1; k <= 3; ++k)
-        check_real(p.Coord(k), file, s.labels[i], "its end point's coordinate " + std::to_string(k - 1));
+        check_real(p.Coord(k), file, s.labels[i],
+                   "its end point's coordinate " + std::to_string(k - 1));
     }
   }
 }
