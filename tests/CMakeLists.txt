@@ -35,6 +35,14 @@ if(TARGET castel AND TARGET test_cli)
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(test_cli PRIVATE CASTEL_CLI="$<TARGET_FILE:castel>"
                              CASTEL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_tmp")
+  # With the OCCT adapter, the tests read STEP, IGES and BREP files and explore them with
+  # OCCT itself to check what castel prints.
+  if(TARGET castel_occt)
+    target_link_libraries(test_cli PRIVATE castel::occt)
+    target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_OCCT=1)
+  else()
+    target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_OCCT=0)
+  endif()
   add_dependencies(test_cli castel)
 endif()
 

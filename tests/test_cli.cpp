@@ -10,6 +10,9 @@
 #include <string>
 
 #include "castel/json/document_json.hpp"
+#if CASTEL_TEST_WITH_OCCT
+#include "support_occt.hpp"
+#endif
 
 // Runs the castel binary the way a user does and checks what it prints and its exit code.
 namespace {
@@ -106,7 +109,11 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message) {
   BOOST_TEST(d.err.find("curves[0].params must be strictly increasing") != std::string::npos, d.err);
   const Run step = cli("info " + std::string(CASTEL_SOURCE_DIR) + "/data/none.stp");
   BOOST_TEST(step.code == 2);
+#if CASTEL_TEST_WITH_OCCT
+  BOOST_TEST(step.err == "castel: error: " CASTEL_SOURCE_DIR "/data/none.stp: no such file\n");
+#else
   BOOST_TEST(step.err.find("OCCT adapter") != std::string::npos, step.err);
+#endif
   const Run nan_t = cli("eval " + sample + " --at 0.5,nan --curve hood");
   BOOST_TEST(nan_t.code == 2);
   BOOST_TEST(nan_t.err == "castel: error: curve hood: --at[1]: t is NaN\n");
@@ -186,9 +193,9 @@ BOOST_AUTO_TEST_CASE(convert_tol_removes_knots) {
   const Run exact = cli("convert " + in + " - ");
   BOOST_TEST(exact.code == 0, exact.err);
   BOOST_TEST(nlohmann::json::parse(exact.out)["curves"][0]["poles"].size() == 7u);
-  const Run bad = cli("convert " + in + " out.stp");
+  const Run bad = cli("convert " + in + " out.dxf");
   BOOST_TEST(bad.code == 2);
-  BOOST_TEST(bad.err == "castel: error: out.stp: convert writes curve documents (.json)\n");
+  BOOST_TEST(bad.err == "castel: error: out.dxf: convert writes curve documents (.json, .stp .step .igs .iges .brep)\n");
 }
 
 // fit reports the lecture's error E = sum e_i, e_i = |F(x_i) - f(x_i)|, and its largest e_i,
@@ -270,8 +277,8 @@ BOOST_AUTO_TEST_CASE(fit_reads_points_files_as_written) {
   const std::string header3 = write_tmp("header3.csv", "x,y,z\n0,0\n");
   BOOST_TEST(cli("fit " + header3 + " --interpolate -o -").err ==
              "castel: error: " + header3 + ":2: 2 values, but the header has 3\n");
-  BOOST_TEST(cli("fit " + yx + " --interpolate -o fit.igs").err ==
-             "castel: error: fit.igs: fit writes curve documents (.json)\n");
+  BOOST_TEST(cli("fit " + yx + " --interpolate -o fit.dxf").err ==
+             "castel: error: fit.dxf: fit writes curve documents (.json, .stp .step .igs .iges .brep)\n");
   const Run many = cli("fit " + yx + " --poles 10 -o -");
   BOOST_TEST(many.code == 2);
   BOOST_TEST(many.err == "castel: error: --poles 10: at most one per point, and " + yx + " has 4\n");
@@ -290,3 +297,92 @@ BOOST_AUTO_TEST_CASE(convert_keeps_names_unique) {
   BOOST_TEST(r.err == "castel: error: curve a (polyline): its piece 0 would be named a.0, which another curve "
                       "has; rename one of them\n");
 }
+
+#if CASTEL_TEST_WITH_OCCT
+// STEP, IGES and BREP files through the commands: info counts what OCCT's own exploration
+// counts, convert writes and reads them keeping every number, eval prints only JSON.
+namespace {
+const std::string real_files = CASTEL_SOURCE_DIR "/../shared/data/real/";
+}
+
+BOOST_AUTO_TEST_CASE(info_on_real_files_counts_what_occt_explores) {
+  for (const std::string file : {"occt_screw.stp", "key_k1_catia.stp", "occt_hammer.igs", "napa_hull_patches.igs"}) {
+    const Run r = cli("info " + real_files + file);
+    BOOST_TEST(r.code == 0, r.err);
+    const std::string header = r.out.substr(0, r.out.find('\n'));
+    // "FILE: STEP, 3D, units mm, 10 faces, 22 edges: 22 curves, 0 skipped; 10 wires (10 closed)"
+    int faces = -1, edges = -1, curves = -1, skipped = -1;
+    const auto at = header.find(", units ");
+    BOOST_REQUIRE(at != std::string::npos);
+    char unit[16] = {};
+    BOOST_REQUIRE(std::sscanf(header.c_str() + at, ", units %15s %d faces, %d edges: %d curves, %d skipped", unit, &faces,
+                              &edges, &curves, &skipped) == 5);
+    std::string u(unit);
+    u.pop_back();  // the comma
+    const double mm = u == "mm" ? 1.0 : u == "inch" ? 25.4 : u == "m" ? 1000.0 : 0.0;
+    BOOST_REQUIRE(mm > 0);
+    const castel::test::Exploration x = castel::test::explore(real_files + file, mm);
+    BOOST_TEST(faces == x.faces, file);
+    BOOST_TEST(edges == x.edges, file);
+    BOOST_TEST(curves == x.edges - x.degenerated - x.without_curve, file);
+    BOOST_TEST(skipped == x.degenerated + x.without_curve, file);
+    // One line per curve.
+    std::size_t listed = 0;
+    for (auto p = r.out.find("\n  ["); p != std::string::npos; p = r.out.find("\n  [", p + 1)) ++listed;
+    BOOST_TEST(listed == static_cast<std::size_t>(curves), file);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(convert_writes_and_reads_step_iges_and_brep) {
+  const std::string tmp = CASTEL_TEST_TMP;
+  const Run json = cli("convert " + sample + " -");
+  BOOST_REQUIRE(json.code == 0);
+  const auto want = nlohmann::json::parse(json.out)["curves"];
+  for (const std::string ext : {"stp", "igs", "brep"}) {
+    const std::string file = tmp + "/lecture." + ext;
+    const Run w = cli("convert " + sample + " " + file);
+    BOOST_TEST(w.code == 0, w.err);
+    const Run back = cli("convert " + file + " -");
+    BOOST_TEST(back.code == 0, back.err);
+    const auto got = nlohmann::json::parse(back.out)["curves"];
+    BOOST_REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      BOOST_TEST(got[i]["knots"] == want[i]["knots"], ext << " curve " << i);
+      BOOST_TEST(got[i]["degree"] == want[i]["degree"], ext << " curve " << i);
+      // The lecture's curves are planar: z = 0 in the file.
+      BOOST_REQUIRE(got[i]["poles"].size() == want[i]["poles"].size());
+      for (std::size_t k = 0; k < want[i]["poles"].size(); ++k) {
+        const auto& p = want[i]["poles"][k];
+        const auto& q = got[i]["poles"][k];
+        BOOST_TEST((q[0] == p[0] && q[1] == p[1] && q[2] == 0.0), ext << " curve " << i << " pole " << k);
+      }
+      if (want[i].contains("weights")) BOOST_TEST(got[i]["weights"] == want[i]["weights"], ext << " curve " << i);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(eval_on_a_step_file_prints_only_json) {
+  const Run r = cli("eval " + real_files + "occt_screw.stp --n 3 --derivs 1 --curve 0");
+  BOOST_TEST(r.code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);  // OCCT's own messages stay out of stdout
+  BOOST_TEST(j["curves"][0]["samples"].size() == 3u);
+  const Run raw = cli("info --raw " + real_files + "b1_euclid.stp");
+  BOOST_TEST(raw.code == 0, raw.err);
+  BOOST_TEST(raw.out.find("414 faces, 1161 edges") != std::string::npos, raw.out.substr(0, 200));
+}
+
+BOOST_AUTO_TEST_CASE(bad_cad_files_exit_2) {
+  std::string noise(3000, '\0');
+  unsigned state = 12345;
+  for (auto& ch : noise) ch = static_cast<char>((state = state * 1103515245u + 12345u) >> 16);
+  for (const std::string ext : {"stp", "igs", "brep"}) {
+    const std::string f = write_tmp("noise." + ext, noise);
+    const Run r = cli("info " + f);
+    BOOST_TEST(r.code == 2, ext);
+    BOOST_TEST(r.err.rfind("castel: error: " + f + ": ", 0) == 0u, r.err);
+    BOOST_TEST(r.out.empty(), r.out);
+  }
+  const Run dir = cli(std::string("eval ") + CASTEL_TEST_TMP + " --n 2");
+  BOOST_TEST(dir.code == 2);
+}
+#endif

@@ -40,6 +40,7 @@
 #include "castel/occt/model.hpp"
 #include "support.hpp"
 #include "support_bspline.hpp"
+#include "support_occt.hpp"
 
 // Edges as castel curves (location, range, orientation), and whole STEP, IGES and BREP files
 // read into a model that agrees with OCCT's own exploration of them.
@@ -86,57 +87,6 @@ std::vector<fs::path> files_in(const fs::path& dir, bool recursive) {
     for (const auto& e : fs::directory_iterator(dir)) keep(e);
   std::sort(out.begin(), out.end());
   return out;
-}
-
-// OCCT's own reading and exploration of a file, with its defaults (healing on) except where
-// castel reads differently on purpose: IGES B-splines kept whole, and coordinates in the
-// file's unit, not scaled to millimetres (healing's tolerances are in model units, so the
-// scale changes what it does).
-struct Exploration {
-  TopoDS_Shape shape;
-  int faces = 0, edges = 0, wires = 0, degenerated = 0, without_curve = 0, bspline_edges = 0;
-  TopTools_IndexedMapOfShape edge_map;
-};
-
-Exploration explore(const fs::path& file, double unit_mm) {
-  Exploration x;
-  const occt::FileFormat format = occt::file_format(file.string());
-  if (format == occt::FileFormat::step) {
-    STEPControl_Reader r;
-    BOOST_REQUIRE(r.ReadFile(file.c_str()) == IFSelect_RetDone);
-    r.SetSystemLengthUnit(unit_mm);
-    r.TransferRoots();
-    x.shape = r.OneShape();
-  } else if (format == occt::FileFormat::iges) {
-    IGESControl_Reader r;
-    Interface_Static::SetIVal("read.iges.bspline.continuity", 0);
-    BOOST_REQUIRE(r.ReadFile(file.c_str()) == IFSelect_RetDone);
-    r.IGESModel()->ChangeGlobalSection().SetCascadeUnit(unit_mm);
-    r.TransferRoots();
-    x.shape = r.OneShape();
-    Interface_Static::SetIVal("read.iges.bspline.continuity", 1);
-  } else {
-    BRep_Builder b;
-    BOOST_REQUIRE(BRepTools::Read(x.shape, file.c_str(), b));
-  }
-  TopTools_IndexedMapOfShape faces, wires;
-  TopExp::MapShapes(x.shape, TopAbs_FACE, faces);
-  TopExp::MapShapes(x.shape, TopAbs_WIRE, wires);
-  TopExp::MapShapes(x.shape, TopAbs_EDGE, x.edge_map);
-  x.faces = faces.Extent();
-  x.wires = wires.Extent();
-  x.edges = x.edge_map.Extent();
-  for (int i = 1; i <= x.edges; ++i) {
-    const TopoDS_Edge& e = TopoDS::Edge(x.edge_map(i));
-    Standard_Real f, l;
-    if (BRep_Tool::Degenerated(e))
-      ++x.degenerated;
-    else if (BRep_Tool::Curve(e, f, l).IsNull())
-      ++x.without_curve;
-    else if (BRepAdaptor_Curve(e).GetType() == GeomAbs_BSplineCurve)
-      ++x.bspline_edges;
-  }
-  return x;
 }
 
 double bounding_size(const occt::Model& m) {
@@ -267,7 +217,7 @@ BOOST_AUTO_TEST_CASE(real_files_read_as_occt_explores_them) {
   for (const auto& file : files) {
     BOOST_TEST_CONTEXT(file.filename().string()) {
       const occt::Model m = occt::read_model(file.string());
-      const Exploration x = explore(file, millimetres(m.units));
+      const test::Exploration x = test::explore(file, millimetres(m.units));
       BOOST_TEST(m.faces == static_cast<std::size_t>(x.faces));
       BOOST_TEST(m.edges == static_cast<std::size_t>(x.edges));
       BOOST_TEST(m.curves.size() + m.skipped.size() == m.edges);
@@ -438,8 +388,13 @@ BOOST_AUTO_TEST_CASE(bad_files_say_what_is_wrong) {
   // Truncated in the middle of its data section.
   const std::string screw = slurp(real_dir / "occt_screw.stp");
   const std::string cut = temp_file("cut.stp", screw.substr(0, screw.size() / 2));
-  BOOST_TEST_MESSAGE("truncated STEP: " << read(cut));
-  BOOST_TEST(read(cut).rfind(cut + ": ", 0) == 0u);
+  BOOST_TEST(read(cut).rfind(cut + ": OCCT cannot read it as STEP; OCCT: ERR StepFile : Undefined Parsing: Line ", 0) == 0u,
+             read(cut));
+  BOOST_TEST(read(cut).find("unexpected end of file") != std::string::npos, read(cut));
+  const std::string hammer = slurp(real_dir / "occt_hammer.igs");
+  const std::string cut_iges = temp_file("cut.igs", hammer.substr(0, 20000));
+  BOOST_TEST(read(cut_iges) == cut_iges + ": OCCT transferred no shape from the file");
+  fs::remove(cut_iges);
   // Well-formed, but with nothing to transfer.
   const std::string nothing = temp_file("nothing.stp",
       "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('a','',(''),(''),'','','');\n"

@@ -404,7 +404,8 @@ BOOST_AUTO_TEST_CASE(iges_lines_have_80_columns) {
 BOOST_AUTO_TEST_CASE(refusals_name_the_file_and_the_curve) {
   auto doc = wired_document();
   const Document d(doc);
-  BOOST_TEST(error_message([&] { occt::write_file("out.json", d); }).find("out.json: not a file castel writes") == 0u);
+  BOOST_TEST(error_message([&] { occt::write_file("out.json", d); }) ==
+             "out.json: unknown file type '.json': OCCT files are .stp .step .igs .iges .brep");
   BOOST_TEST(error_message([&] { occt::write_file("/nonexistent-dir/x.stp", d); }) ==
              "/nonexistent-dir/x.stp: cannot be opened for writing");
   BOOST_TEST(error_message([&] { occt::write_file("/nonexistent-dir/x.BREP", d); }) ==

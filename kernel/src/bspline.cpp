@@ -218,10 +218,19 @@ std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation polic
   const auto basis = basis_function_derivatives(span, t, degree_, k, knots_);
   const std::size_t first = static_cast<std::size_t>(span - degree_);
   const auto K = static_cast<std::size_t>(k);
-  // Summed about the span's first pole: the same curve (the basis sums to 1, its derivatives
-  // to 0), but the rounding scales with the span's size, not with the distance of the curve
-  // from the origin (a small curve far out keeps its derivatives' digits).
-  const Vec<D> origin = poles_[first];
+  // Summed about the span's first pole, in each coordinate where that is exact (every pole
+  // within a factor 2 of it: Sterbenz's lemma): the same curve (the basis sums to 1, its
+  // derivatives to 0), but the rounding scales with the span's size, not with the curve's
+  // distance from the origin, so a small curve far out keeps its derivatives' digits.
+  Vec<D> origin = poles_[first];
+  for (int j = 0; j < D; ++j)
+    for (std::size_t r = 1; r <= static_cast<std::size_t>(degree_); ++r) {
+      const double o = origin[j], x = poles_[first + r][j];
+      if (!(o > 0 ? x >= 0.5 * o && x <= 2 * o : x <= 0.5 * o && x >= 2 * o)) {
+        origin[j] = 0;
+        break;
+      }
+    }
   std::vector<Vec<D>> d(K + 1);
   if (!is_rational()) {
     for (std::size_t j = 0; j <= K; ++j)

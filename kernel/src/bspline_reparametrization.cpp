@@ -103,6 +103,11 @@ BSpline<D> reparametrize(const BSpline<D>& c, double first, double last) {
 
 template <int D>
 BSpline<D> periodic_to_clamped(const BSpline<D>& c) {
+  // Already clamped: the curve itself, bit for bit (a rational one through homogeneous
+  // poles and back would move by an ulp).
+  const auto& u = c.knots();
+  const auto p = static_cast<std::size_t>(c.degree());
+  if (!c.is_periodic() && u[0] == u[p] && u[u.size() - 1] == u[u.size() - 1 - p]) return c;
   const Domain dom = c.domain();
   return detail::from_homogeneous(detail::clamped_piece(detail::to_homogeneous(c), dom.first, dom.last));
 }

@@ -30,11 +30,13 @@
 #include <XSControl_TransferReader.hxx>
 #include <XSControl_WorkSession.hxx>
 
+#include <fstream>
 #include <map>
 #include <optional>
 
 #include "castel/error.hpp"
 #include "length_units.hpp"
+#include "occt_static.hpp"
 
 namespace castel::occt::detail {
 
@@ -44,23 +46,6 @@ namespace {
 // then returns the translated shape as it is). OCCT shares one Resource_Manager per
 // resource file, so the empty sequence is added to it before every raw read.
 constexpr const char* raw_sequence = "CastelRaw";
-
-// Sets one of OCCT's global settings (Interface_Static) for the life of the object, so that
-// castel's reading leaves other OCCT readers in the process as they were.
-class StaticSetting {
- public:
-  StaticSetting(const char* name, const std::string& value) : name_(name) {
-    if (const char* old = Interface_Static::CVal(name)) old_ = old;
-    Interface_Static::SetCVal(name, value.c_str());
-  }
-  ~StaticSetting() { Interface_Static::SetCVal(name_, old_.c_str()); }
-  StaticSetting(const StaticSetting&) = delete;
-  StaticSetting& operator=(const StaticSetting&) = delete;
-
- private:
-  const char* name_;
-  std::string old_;
-};
 
 // The shape-processing sequence to read with: OCCT's healing, or the empty raw one.
 std::string healing(const char* resource, const char* healing_sequence, bool heal) {
@@ -202,6 +187,13 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
 }
 
 void read_brep(const std::string& path, const Message_ProgressRange& progress, ReadShape& out) {
+  // OCCT looks for its version line through the whole file, and prints to stdout when it
+  // finds none: a BREP file names it on its first lines.
+  std::string head(4096, '\0');
+  std::ifstream in(path, std::ios::binary);
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (head.find("CASCADE Topology V") == std::string::npos)
+    throw Error(path + ": not an OCCT BREP file (no 'CASCADE Topology' line at its start)");
   BRep_Builder builder;
   if (!BRepTools::Read(out.shape, path.c_str(), builder, progress) || out.shape.IsNull())
     throw Error(path + ": OCCT cannot read it as BREP");

@@ -2,35 +2,17 @@
 
 #include <BRepTools.hxx>
 
-#include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <string>
 
 #include "castel/error.hpp"
+#include "castel/occt/model.hpp"
 #include "occt_guard.hpp"
+#include "occt_messages.hpp"
 #include "shape_writing.hpp"
 
 namespace castel::occt {
 namespace {
-
-enum class WrittenFormat { step, iges, brep };
-
-// By the extension, in any case (model.hpp's file_format, which this tree does not define).
-WrittenFormat written_format(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of("/\\");
-  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash)
-                        ? std::string()
-                        : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == "stp" || ext == "step") return WrittenFormat::step;
-  if (ext == "igs" || ext == "iges") return WrittenFormat::iges;
-  if (ext == "brep") return WrittenFormat::brep;
-  throw Error(path + ": not a file castel writes (the extension must be .stp, .step, .igs, "
-              ".iges or .brep, in any case)");
-}
 
 void write_brep(const std::string& path, const TopoDS_Shape& shape) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -45,7 +27,8 @@ void write_brep(const std::string& path, const TopoDS_Shape& shape) {
 TopoDS_Shape to_occt_shape(const Document& doc) { return detail::document_shapes(doc).compound; }
 
 void write_file(const std::string& path, const Document& doc) {
-  const WrittenFormat format = written_format(path);
+  const FileFormat format = file_format(path);
+  const detail::CapturedMessages quiet;  // OCCT's writers print their statistics to stdout
   detail::DocumentShapes shapes;
   try {
     shapes = detail::document_shapes(doc);
@@ -53,14 +36,14 @@ void write_file(const std::string& path, const Document& doc) {
     throw Error(path + ": " + e.what());
   }
   switch (format) {
-    case WrittenFormat::brep:
+    case FileFormat::brep:
       write_brep(path, shapes.compound);
       break;
-    case WrittenFormat::step:
+    case FileFormat::step:
       detail::check_exactly_printable(shapes, path);
       detail::write_step(path, shapes);
       break;
-    case WrittenFormat::iges:
+    case FileFormat::iges:
       detail::check_exactly_printable(shapes, path);
       detail::write_iges(path, shapes);
       break;

@@ -1,7 +1,9 @@
 // IGES: OCCT translates the shapes (IGESControl_Writer, an entity 126 per edge, a composite
 // curve 102 per free wire); castel sends the model itself through IGESData_IGESWriter with
 // exact reals, as IGESControl_Writer::Write does.
+#include <BRep_Builder.hxx>
 #include <IGESControl_Writer.hxx>
+#include <TopoDS_Compound.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <IGESData_IGESWriter.hxx>
@@ -27,7 +29,12 @@ void write_iges(const std::string& path, const DocumentShapes& s) {
     IGESData_GlobalSection header = writer.Model()->GlobalSection();
     header.SetCascadeUnit(unit.millimetres);
     writer.Model()->SetGlobalSection(header);
-    if (!writer.AddShape(s.compound)) throw Error(path + ": OCCT could not translate the curves to IGES");
+    // Each curve once: in its wire's composite curve (102), else by itself (126).
+    TopoDS_Compound top;
+    BRep_Builder builder;
+    builder.MakeCompound(top);
+    for (const auto& item : top_level_items(s)) builder.Add(top, item.wire ? TopoDS_Shape(s.wires[item.index]) : TopoDS_Shape(s.edges[item.index]));
+    if (!writer.AddShape(top)) throw Error(path + ": OCCT could not translate the curves to IGES");
     writer.ComputeModel();
 
     std::ofstream out(path, std::ios::binary | std::ios::trunc);

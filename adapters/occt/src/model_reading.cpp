@@ -79,9 +79,15 @@ Model read_model(const std::string& path, const ReadOptions& options) {
   Handle(detail::ProgressBar) bar;
   if (options.progress_bar) bar = new detail::ProgressBar(std::filesystem::path(path).filename().string());
   Message_ProgressScope scope(bar.IsNull() ? Message_ProgressRange() : bar->Start(), "reading", 10);
-  detail::ReadShape read = detail::guarded(path.c_str(), [&] {
-    return detail::read_shape(path, format, options.heal, scope.Next(9));
-  });
+  detail::ReadShape read;
+  try {
+    read = detail::guarded(path.c_str(), [&] { return detail::read_shape(path, format, options.heal, scope.Next(9)); });
+  } catch (const Error& e) {
+    const auto said = messages.lines();  // OCCT's own word on the failure, where it has one
+    if (said.empty()) throw;
+    throw Error(std::string(e.what()) + "; " + said.front() +
+                (said.size() > 1 ? " (and " + std::to_string(said.size() - 1) + " more)" : ""));
+  }
   model.units = read.units;
   model.warnings = std::move(read.warnings);
   for (auto& line : messages.lines()) model.warnings.push_back(std::move(line));

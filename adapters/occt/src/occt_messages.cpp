@@ -13,11 +13,12 @@ namespace castel::occt::detail {
 
 void MessageCollector::send(const TCollection_AsciiString& text, const Message_Gravity gravity) const {
   if (gravity < Message_Warning) return;  // trace and info
-  std::string s = text.ToCString();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
-  const auto start = s.find_first_not_of(" \n\r");
+  // Without the frame of stars and blanks OCCT puts around some messages.
+  const std::string s = text.ToCString();
+  const auto start = s.find_first_not_of(" *\n\r\t");
   if (start == std::string::npos) return;
-  ++counts_[s.substr(start)];
+  const auto end = s.find_last_not_of(" *\n\r\t");
+  ++counts_[s.substr(start, end - start + 1)];
 }
 
 CapturedMessages::CapturedMessages() : collector_(new MessageCollector) {

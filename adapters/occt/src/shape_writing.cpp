@@ -171,6 +171,22 @@ void check_real(double x, const std::string& file, const std::string& label,
 
 }  // namespace
 
+std::vector<TopLevelItem> top_level_items(const DocumentShapes& s) {
+  std::vector<bool> in_wire(s.edges.size(), false);
+  std::vector<std::vector<std::size_t>> wires_starting_at(s.edges.size());
+  for (std::size_t w = 0; w < s.wire_curves.size(); ++w) {
+    if (s.wire_curves[w].empty()) continue;
+    for (std::size_t i : s.wire_curves[w]) in_wire[i] = true;
+    wires_starting_at[*std::min_element(s.wire_curves[w].begin(), s.wire_curves[w].end())].push_back(w);
+  }
+  std::vector<TopLevelItem> items;
+  for (std::size_t i = 0; i < s.edges.size(); ++i) {
+    if (!in_wire[i]) items.push_back({false, i});
+    for (std::size_t w : wires_starting_at[i]) items.push_back({true, w});
+  }
+  return items;
+}
+
 TopoDS_Edge wire_edge(const DocumentShapes& s, std::size_t w, std::size_t k) {
   const TopoDS_Edge& e = s.edges[s.wire_curves[w][k]];
   return s.wire_reversed[w][k] ? TopoDS::Edge(e.Reversed()) : e;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Geom_BSplineCurve.hxx>
-#include <Interface_Static.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Wire.hxx>
@@ -16,6 +15,7 @@
 #include "castel/document.hpp"
 #include "castel/error.hpp"
 #include "length_units.hpp"
+#include "occt_static.hpp"
 
 namespace castel::occt::detail {
 
@@ -33,6 +33,16 @@ struct DocumentShapes {
   TopoDS_Compound compound;               // the edges, then the wires
 };
 
+/// What STEP and IGES files list at their top level, where an edge cannot be both free and
+/// in a wire (their readers would make two edges of it): every curve in no wire, and every
+/// wire at the place of its first curve, in document order. `wire` tells which of the two
+/// `index` counts.
+struct TopLevelItem {
+  bool wire = false;
+  std::size_t index = 0;
+};
+std::vector<TopLevelItem> top_level_items(const DocumentShapes& shapes);
+
 /// The k-th edge of wire w, oriented as the wire runs it.
 TopoDS_Edge wire_edge(const DocumentShapes& shapes, std::size_t w, std::size_t k);
 
@@ -42,27 +52,6 @@ DocumentShapes document_shapes(const Document& doc);
 /// Refuses (naming the curve and the value) a pole, weight, knot or vertex coordinate that
 /// exact_real_writing.hpp cannot print exactly; `file` starts the message.
 void check_exactly_printable(const DocumentShapes& shapes, const std::string& file);
-
-// Sets an Interface_Static for the lifetime of the object, then restores it: the unit
-// statics are process-wide and the readers use them too.
-class StaticSetting {
- public:
-  StaticSetting(const char* name, const std::string& value) : name_(name) {
-    const char* old = Interface_Static::CVal(name);
-    if (old != nullptr) old_ = old;
-    if (!Interface_Static::SetCVal(name, value.c_str()))
-      throw Error(std::string("OCCT refuses ") + name + " = " + value);
-  }
-  ~StaticSetting() {
-    if (!old_.empty()) Interface_Static::SetCVal(name_, old_.c_str());
-  }
-  StaticSetting(const StaticSetting&) = delete;
-  StaticSetting& operator=(const StaticSetting&) = delete;
-
- private:
-  const char* name_;
-  std::string old_;
-};
 
 inline LengthUnit unit_of(const DocumentShapes& s, const std::string& path) {
   const auto unit = find_length_unit(s.units);

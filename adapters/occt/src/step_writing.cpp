@@ -58,14 +58,14 @@ std::vector<Handle(StepGeom_TrimmedCurve)> edge_curves(const DocumentShapes& s,
   return curves;
 }
 
-// Each wire as a COMPOSITE_CURVE of its edges' trimmed curves with their sense, added to
-// the curve set: STEP's GeometricCurveSet translation keeps only the edges.
+// Each wire as a COMPOSITE_CURVE of its edges' trimmed curves with their sense, in the curve
+// set in place of those curves: STEP's GeometricCurveSet translation keeps only the edges.
 void add_composite_curves(const DocumentShapes& s, const Handle(StepData_StepModel)& model,
                           const Handle(StepData_Protocol)& protocol,
                           const Handle(StepShape_GeometricCurveSet)& set,
                           const std::vector<Handle(StepGeom_TrimmedCurve)>& curves) {
   if (s.wires.empty()) return;
-  std::vector<Handle(StepGeom_CompositeCurve)> composites;
+  std::vector<Handle(StepGeom_CompositeCurve)> composites(s.wires.size());
   for (std::size_t w = 0; w < s.wires.size(); ++w) {
     const auto& cs = s.wire_curves[w];
     if (cs.empty()) continue;
@@ -83,18 +83,21 @@ void add_composite_curves(const DocumentShapes& s, const Handle(StepData_StepMod
     }
     Handle(StepGeom_CompositeCurve) composite = new StepGeom_CompositeCurve;
     composite->Init(new TCollection_HAsciiString(s.wire_names[w].c_str()), segments, StepData_LFalse);
-    composites.push_back(composite);
+    composites[w] = composite;
   }
-  const auto old = set->Elements();
-  auto elements = new StepShape_HArray1OfGeometricSetSelect(
-      1, old->Length() + static_cast<Standard_Integer>(composites.size()));
+  // The set lists each curve once: inside its wire's composite curve, else by itself.
+  const auto items = top_level_items(s);
+  auto elements = new StepShape_HArray1OfGeometricSetSelect(1, static_cast<Standard_Integer>(items.size()));
   Standard_Integer j = 1;
-  for (Standard_Integer i = old->Lower(); i <= old->Upper(); ++i) elements->SetValue(j++, old->Value(i));
-  for (const auto& c : composites) {
+  for (const auto& item : items) {
     StepShape_GeometricSetSelect select;
-    select.SetValue(c);
+    if (item.wire) {
+      select.SetValue(composites[item.index]);
+      model->AddWithRefs(composites[item.index], protocol);
+    } else {
+      select.SetValue(curves[item.index]);
+    }
     elements->SetValue(j++, select);
-    model->AddWithRefs(c, protocol);
   }
   set->SetElements(elements);
 }
