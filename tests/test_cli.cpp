@@ -357,7 +357,12 @@ BOOST_AUTO_TEST_CASE(convert_writes_and_reads_step_iges_and_brep) {
         BOOST_TEST((q[0] == p[0] && q[1] == p[1] && q[2] == 0.0), ext << " curve " << i << " pole " << k);
       }
       if (want[i].contains("weights")) BOOST_TEST(got[i]["weights"] == want[i]["weights"], ext << " curve " << i);
+      if (ext == "stp") BOOST_TEST(got[i]["name"] == want[i]["name"], ext << " curve " << i);  // IGES, BREP: no names
     }
+    // The lecture's silhouette is a chain of curves that meet: every format keeps it.
+    const auto wires = nlohmann::json::parse(back.out)["wires"];
+    BOOST_REQUIRE(wires.size() == 1u);
+    BOOST_TEST(wires[0]["curves"] == nlohmann::json::parse(json.out)["wires"][0]["curves"], ext);
   }
 }
 

@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <string>
@@ -37,6 +38,7 @@
 
 #include "castel/occt/bspline_conversion.hpp"
 #include "castel/occt/edge_conversion.hpp"
+#include "castel/occt/file_writing.hpp"
 #include "castel/occt/model.hpp"
 #include "support.hpp"
 #include "support_bspline.hpp"
@@ -401,4 +403,77 @@ BOOST_AUTO_TEST_CASE(bad_files_say_what_is_wrong) {
       "FILE_SCHEMA(('AUTOMOTIVE_DESIGN'));\nENDSEC;\nDATA;\n#1=CARTESIAN_POINT('',(0.,0.,0.));\nENDSEC;\nEND-ISO-10303-21;\n");
   BOOST_TEST(read(nothing) == nothing + ": the file holds no shape that OCCT can transfer");
   for (const auto& f : {empty, cut, nothing}) fs::remove(f);
+}
+
+namespace {
+
+// A curve's exact data, as bytes: equal keys are the same curve bit for bit. Weights that are
+// all equal are left out: OCCT's readers make such a curve polynomial, the same curve exactly.
+std::string exact_key(const BSpline<3>& c) {
+  std::string k = std::to_string(c.degree()) + (c.is_periodic() ? "p" : "n");
+  auto add = [&](double x) { k.append(reinterpret_cast<const char*>(&x), sizeof x); };
+  for (double u : c.knots()) add(u);
+  for (const auto& p : c.poles())
+    for (int j = 0; j < 3; ++j) add(p[j]);
+  const auto& w = c.weights();
+  if (std::adjacent_find(w.begin(), w.end(), std::not_equal_to<>()) != w.end())
+    for (double x : w) add(x);
+  return k;
+}
+
+double largest_distance(const BSpline<3>& a, const BSpline<3>& b) {
+  double worst = 0;
+  for (int k = 0; k <= 32; ++k) {
+    const double t = a.domain().first + a.domain().length() * k / 32.0;
+    worst = std::max(worst, norm(a.evaluate(t) - b.evaluate(std::clamp(t, b.domain().first, b.domain().last))));
+  }
+  return worst;
+}
+
+}  // namespace
+
+// Every real file, read, written back in its own format and read again, gives the same
+// curves: bit for bit, except where OCCT's writers or readers re-form a curve (periodic
+// rational curves in STEP and IGES, unclamped and periodic ones in IGES), which come back
+// within 1e-12 of the size. Each curve is written once (the faces' wires share them).
+BOOST_AUTO_TEST_CASE(real_files_written_back_keep_every_curve) {
+  for (const auto& file : files_in(real_dir, false)) {
+    if (file.extension() == ".brep") continue;
+    BOOST_TEST_CONTEXT(file.filename().string()) {
+      const occt::Model m = occt::read_model(file.string());
+      const std::string copy = temp_file("copy" + file.extension().string(), "");
+      const auto notes = occt::write_file(copy, Document(occt::to_document(m)));
+      const occt::Model back = occt::read_model(copy);
+      fs::remove(copy);
+      BOOST_TEST(back.units == m.units);
+      BOOST_TEST(back.curves.size() == m.curves.size());
+      std::multimap<std::string, std::size_t> written;
+      for (std::size_t i = 0; i < back.curves.size(); ++i) written.emplace(exact_key(back.curves[i].curve), i);
+      std::vector<std::size_t> unmatched;
+      for (std::size_t i = 0; i < m.curves.size(); ++i) {
+        const auto it = written.find(exact_key(m.curves[i].curve));
+        if (it == written.end())
+          unmatched.push_back(i);
+        else
+          written.erase(it);
+      }
+      const double size = bounding_size(m);
+      std::size_t reformed = 0;
+      for (std::size_t i : unmatched) {
+        const auto& c = m.curves[i].curve;
+        const bool expected = c.is_periodic() || (file.extension() == ".igs" && c.knots().front() != c.knots()[static_cast<std::size_t>(c.degree())]);
+        BOOST_TEST(expected, "curve " << i << " (edge " << m.curves[i].edge << ") came back changed");
+        double best = 1e300;
+        for (auto it = written.begin(); it != written.end(); ++it)
+          if (back.curves[it->second].curve.degree() == c.degree())
+            best = std::min(best, largest_distance(c, back.curves[it->second].curve));
+        BOOST_TEST(best <= 1e-12 * size, "curve " << i);
+        ++reformed;
+      }
+      BOOST_TEST_MESSAGE(file.filename().string() << ": " << m.curves.size() << " curves written back, "
+                         << m.curves.size() - reformed << " bit for bit, " << reformed << " re-formed by OCCT; "
+                         << back.wires.size() << " of " << m.wires.size() << " wires kept (" << notes.size()
+                         << " share a curve with an earlier one)");
+    }
+  }
 }

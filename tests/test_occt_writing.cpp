@@ -352,12 +352,21 @@ BOOST_AUTO_TEST_CASE(wires_become_wires_with_shared_vertices) {
 
   for (const std::string ext : {"brep", "stp", "igs"}) {
     const std::string path = temp_path("wired." + ext);
-    occt::write_file(path, Document(doc));
+    const auto notes = occt::write_file(path, Document(doc));
     const TopoDS_Shape back = ext == "brep" ? read_brep(path) : ext == "stp" ? read_step(path) : read_iges(path);
     const auto read = wire_orientations(back);
-    BOOST_TEST(read.size() >= 1u, ext);
     bool chained = false;  // some wire chains three edges
     for (const auto& w : read) chained = chained || w.size() == 3u;
+    if (ext == "igs") {
+      // An IGES composite curve (102) has no sense flag: OCCT would write a reversed copy of
+      // "side", so the wire is left out, and said so; the curves are written.
+      BOOST_TEST(!chained);
+      BOOST_REQUIRE(notes.size() == 1u);
+      BOOST_TEST(notes[0] == "wires[0] 'outline' is not written as a wire in IGES (its curves are): it runs curve 1 "
+                             "reversed, and IGES keeps a reversed copy of it");
+      continue;
+    }
+    BOOST_TEST(notes.empty(), ext);
     BOOST_TEST(chained, ext << " keeps the wire");
     if (ext == "brep") BOOST_TEST((read == wires));
   }

@@ -18,12 +18,15 @@
 #include <STEPControl_Reader.hxx>
 #include <ShapeProcess_Context.hxx>
 #include <StepData_StepModel.hxx>
+#include <StepGeom_CompositeCurve.hxx>
+#include <StepGeom_CompositeCurveSegment.hxx>
 #include <StepGeom_TrimmedCurve.hxx>
 #include <StepRepr_RepresentationItem.hxx>
 #include <StepShape_EdgeCurve.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TopAbs_ShapeEnum.hxx>
+#include <TopoDS_Iterator.hxx>
 #include <TransferBRep.hxx>
 #include <Transfer_Binder.hxx>
 #include <Transfer_TransientProcess.hxx>
@@ -103,9 +106,22 @@ std::string iges_name(const Handle(Standard_Transient)& entity) {
   return n;
 }
 
+// The names of a COMPOSITE_CURVE's segment curves, in order (its wire's edges are not in
+// the transfer's map: the composite curve's translation makes them).
+std::vector<std::string> step_segment_names(const Handle(Standard_Transient)& entity) {
+  std::vector<std::string> names;
+  const auto composite = Handle(StepGeom_CompositeCurve)::DownCast(entity);
+  if (composite.IsNull() || composite->Segments().IsNull()) return names;
+  for (Standard_Integer i = 1; i <= composite->NbSegments(); ++i)
+    names.push_back(step_name(composite->SegmentsValue(i)->ParentCurve()));
+  return names;
+}
+
+std::vector<std::string> no_segment_names(const Handle(Standard_Transient)&) { return {}; }
+
 // Every edge and wire the transfer made, by the entity it came from.
-template <class Name>
-void collect_names(XSControl_Reader& reader, Name name_of, ReadShape& out) {
+template <class Name, class SegmentNames>
+void collect_names(XSControl_Reader& reader, Name name_of, SegmentNames segment_names, ReadShape& out) {
   const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
   if (process.IsNull()) return;
   for (Standard_Integer i = 1; i <= process->NbMapped(); ++i) {
@@ -115,6 +131,13 @@ void collect_names(XSControl_Reader& reader, Name name_of, ReadShape& out) {
     if (s.IsNull() || (s.ShapeType() != TopAbs_EDGE && s.ShapeType() != TopAbs_WIRE) || out.names.IsBound(s)) continue;
     const std::string name = name_of(process->Mapped(i));
     if (!name.empty()) out.names.Bind(s, name);
+    if (s.ShapeType() != TopAbs_WIRE) continue;
+    const auto names = segment_names(process->Mapped(i));
+    std::vector<TopoDS_Shape> edges;
+    for (TopoDS_Iterator it(s); it.More(); it.Next()) edges.push_back(it.Value());
+    if (names.size() != edges.size()) continue;  // the translation split or merged segments
+    for (std::size_t k = 0; k < edges.size(); ++k)
+      if (!names[k].empty() && !out.names.IsBound(edges[k])) out.names.Bind(edges[k], names[k]);
   }
 }
 
@@ -161,7 +184,7 @@ void read_step(const std::string& path, bool heal, const Message_ProgressRange& 
       out.warnings.push_back("the file has " + std::to_string(lengths.Length()) + " length units; castel used the first");
   }
   transfer(reader, path, progress, out);
-  collect_names(reader, step_name, out);
+  collect_names(reader, step_name, step_segment_names, out);
 }
 
 void read_iges(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
@@ -183,7 +206,7 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
                            " is not one castel knows: OCCT scaled it to mm");
   }
   transfer(reader, path, progress, out);
-  collect_names(reader, iges_name, out);
+  collect_names(reader, iges_name, no_segment_names, out);
 }
 
 void read_brep(const std::string& path, const Message_ProgressRange& progress, ReadShape& out) {

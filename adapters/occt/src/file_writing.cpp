@@ -26,7 +26,7 @@ void write_brep(const std::string& path, const TopoDS_Shape& shape) {
 
 TopoDS_Shape to_occt_shape(const Document& doc) { return detail::document_shapes(doc).compound; }
 
-void write_file(const std::string& path, const Document& doc) {
+std::vector<std::string> write_file(const std::string& path, const Document& doc) {
   const FileFormat format = file_format(path);
   const detail::CapturedMessages quiet;  // OCCT's writers print their statistics to stdout
   detail::DocumentShapes shapes;
@@ -35,19 +35,12 @@ void write_file(const std::string& path, const Document& doc) {
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   }
-  switch (format) {
-    case FileFormat::brep:
-      write_brep(path, shapes.compound);
-      break;
-    case FileFormat::step:
-      detail::check_exactly_printable(shapes, path);
-      detail::write_step(path, shapes);
-      break;
-    case FileFormat::iges:
-      detail::check_exactly_printable(shapes, path);
-      detail::write_iges(path, shapes);
-      break;
+  if (format == FileFormat::brep) {
+    write_brep(path, shapes.compound);
+    return {};
   }
+  detail::check_exactly_printable(shapes, path);
+  return format == FileFormat::step ? detail::write_step(path, shapes) : detail::write_iges(path, shapes);
 }
 
 }  // namespace castel::occt

@@ -19,8 +19,9 @@
 
 namespace castel::occt::detail {
 
-void write_iges(const std::string& path, const DocumentShapes& s) {
+std::vector<std::string> write_iges(const std::string& path, const DocumentShapes& s) {
   const LengthUnit unit = unit_of(s, path);
+  const TopLevel top_level_shapes = top_level(s, "IGES");
   guarded((path + ": IGES").c_str(), [&] {
     IGESControl_Writer writer(unit.occt, 0);  // 0: curves and faces, not the BRep entities
     const StaticSetting session_unit("xstep.cascade.unit", unit.occt);
@@ -33,7 +34,8 @@ void write_iges(const std::string& path, const DocumentShapes& s) {
     TopoDS_Compound top;
     BRep_Builder builder;
     builder.MakeCompound(top);
-    for (const auto& item : top_level_items(s)) builder.Add(top, item.wire ? TopoDS_Shape(s.wires[item.index]) : TopoDS_Shape(s.edges[item.index]));
+    for (const auto& item : top_level_shapes.items)
+      builder.Add(top, item.wire ? TopoDS_Shape(s.wires[item.index]) : TopoDS_Shape(s.edges[item.index]));
     if (!writer.AddShape(top)) throw Error(path + ": OCCT could not translate the curves to IGES");
     writer.ComputeModel();
 
@@ -46,6 +48,7 @@ void write_iges(const std::string& path, const DocumentShapes& s) {
     out.flush();
     if (!out) throw Error(path + ": writing failed");
   });
+  return top_level_shapes.notes;
 }
 
 }  // namespace castel::occt::detail

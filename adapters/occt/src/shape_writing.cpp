@@ -3,11 +3,13 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
+#include <TopExp.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Vertex.hxx>
 #include <gp_Pnt.hxx>
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <string>
 #include <type_traits>
@@ -171,20 +173,43 @@ void check_real(double x, const std::string& file, const std::string& label,
 
 }  // namespace
 
-std::vector<TopLevelItem> top_level_items(const DocumentShapes& s) {
-  std::vector<bool> in_wire(s.edges.size(), false);
+TopLevel top_level(const DocumentShapes& s, const char* format) {
+  TopLevel out;
+  std::vector<std::size_t> owner(s.edges.size(), SIZE_MAX);  // the written wire holding each curve
   std::vector<std::vector<std::size_t>> wires_starting_at(s.edges.size());
   for (std::size_t w = 0; w < s.wire_curves.size(); ++w) {
-    if (s.wire_curves[w].empty()) continue;
-    for (std::size_t i : s.wire_curves[w]) in_wire[i] = true;
-    wires_starting_at[*std::min_element(s.wire_curves[w].begin(), s.wire_curves[w].end())].push_back(w);
+    const auto& cs = s.wire_curves[w];
+    if (cs.empty()) continue;
+    // What the format's reader would not give back as it is: a second edge of a curve used
+    // twice, a curve its composite-curve translation moves to close a gap, or, in IGES,
+    // whose 102 entity has no sense flag, a reversed copy of a curve the wire runs reversed.
+    std::string clash;
+    for (std::size_t k = 0; k < cs.size() && clash.empty(); ++k) {
+      if (owner[cs[k]] != SIZE_MAX)
+        clash = "its curve " + std::to_string(cs[k]) + " is in wire " + std::to_string(owner[cs[k]]) +
+                " already, and the reader would make a second edge of it";
+      else if (std::count(cs.begin(), cs.end(), cs[k]) > 1)
+        clash = "it runs its curve " + std::to_string(cs[k]) + " twice, and the reader would make a second edge of it";
+      else if (k + 1 < cs.size() &&
+               !TopExp::LastVertex(wire_edge(s, w, k), Standard_True).IsSame(TopExp::FirstVertex(wire_edge(s, w, k + 1), Standard_True)))
+        clash = "curves " + std::to_string(cs[k]) + " and " + std::to_string(cs[k + 1]) +
+                " do not meet (within 1e-7), and the reader would move them to close the gap";
+      else if (std::string(format) == "IGES" && s.wire_reversed[w][k])
+        clash = "it runs curve " + std::to_string(cs[k]) + " reversed, and IGES keeps a reversed copy of it";
+    }
+    const std::string label = "wires[" + std::to_string(w) + "]" + (s.wire_names[w].empty() ? "" : " '" + s.wire_names[w] + "'");
+    if (!clash.empty()) {
+      out.notes.push_back(label + " is not written as a wire in " + format + " (its curves are): " + clash);
+      continue;
+    }
+    for (std::size_t i : cs) owner[i] = w;
+    wires_starting_at[*std::min_element(cs.begin(), cs.end())].push_back(w);
   }
-  std::vector<TopLevelItem> items;
   for (std::size_t i = 0; i < s.edges.size(); ++i) {
-    if (!in_wire[i]) items.push_back({false, i});
-    for (std::size_t w : wires_starting_at[i]) items.push_back({true, w});
+    if (owner[i] == SIZE_MAX) out.items.push_back({false, i});
+    for (std::size_t w : wires_starting_at[i]) out.items.push_back({true, w});
   }
-  return items;
+  return out;
 }
 
 TopoDS_Edge wire_edge(const DocumentShapes& s, std::size_t w, std::size_t k) {

@@ -34,14 +34,18 @@ struct DocumentShapes {
 };
 
 /// What STEP and IGES files list at their top level, where an edge cannot be both free and
-/// in a wire (their readers would make two edges of it): every curve in no wire, and every
-/// wire at the place of its first curve, in document order. `wire` tells which of the two
-/// `index` counts.
+/// in a wire, nor in two wires (their readers would make a second edge of it): every wire
+/// whose curves no earlier wire holds, at the place of its first curve, and every other
+/// curve by itself, in document order. `notes` says which wires are left out and why.
 struct TopLevelItem {
-  bool wire = false;
+  bool wire = false;  // which of the two `index` counts
   std::size_t index = 0;
 };
-std::vector<TopLevelItem> top_level_items(const DocumentShapes& shapes);
+struct TopLevel {
+  std::vector<TopLevelItem> items;
+  std::vector<std::string> notes;
+};
+TopLevel top_level(const DocumentShapes& shapes, const char* format);
 
 /// The k-th edge of wire w, oriented as the wire runs it.
 TopoDS_Edge wire_edge(const DocumentShapes& shapes, std::size_t w, std::size_t k);
@@ -59,7 +63,8 @@ inline LengthUnit unit_of(const DocumentShapes& s, const std::string& path) {
   return *unit;
 }
 
-void write_step(const std::string& path, const DocumentShapes& shapes);
-void write_iges(const std::string& path, const DocumentShapes& shapes);
+/// Both return the notes of top_level.
+std::vector<std::string> write_step(const std::string& path, const DocumentShapes& shapes);
+std::vector<std::string> write_iges(const std::string& path, const DocumentShapes& shapes);
 
 }  // namespace castel::occt::detail

@@ -6,6 +6,7 @@
 #include <StepData_Protocol.hxx>
 #include <StepData_StepModel.hxx>
 #include <StepData_StepWriter.hxx>
+#include <StepGeom_BSplineCurve.hxx>
 #include <StepGeom_CompositeCurve.hxx>
 #include <StepGeom_CompositeCurveSegment.hxx>
 #include <StepGeom_HArray1OfCompositeCurveSegment.hxx>
@@ -63,7 +64,7 @@ std::vector<Handle(StepGeom_TrimmedCurve)> edge_curves(const DocumentShapes& s,
 void add_composite_curves(const DocumentShapes& s, const Handle(StepData_StepModel)& model,
                           const Handle(StepData_Protocol)& protocol,
                           const Handle(StepShape_GeometricCurveSet)& set,
-                          const std::vector<Handle(StepGeom_TrimmedCurve)>& curves) {
+                          const std::vector<Handle(StepGeom_TrimmedCurve)>& curves, const TopLevel& top) {
   if (s.wires.empty()) return;
   std::vector<Handle(StepGeom_CompositeCurve)> composites(s.wires.size());
   for (std::size_t w = 0; w < s.wires.size(); ++w) {
@@ -86,7 +87,7 @@ void add_composite_curves(const DocumentShapes& s, const Handle(StepData_StepMod
     composites[w] = composite;
   }
   // The set lists each curve once: inside its wire's composite curve, else by itself.
-  const auto items = top_level_items(s);
+  const auto& items = top.items;
   auto elements = new StepShape_HArray1OfGeometricSetSelect(1, static_cast<Standard_Integer>(items.size()));
   Standard_Integer j = 1;
   for (const auto& item : items) {
@@ -104,8 +105,9 @@ void add_composite_curves(const DocumentShapes& s, const Handle(StepData_StepMod
 
 }  // namespace
 
-void write_step(const std::string& path, const DocumentShapes& s) {
+std::vector<std::string> write_step(const std::string& path, const DocumentShapes& s) {
   const LengthUnit unit = unit_of(s, path);
+  const TopLevel top = top_level(s, "STEP");
   guarded((path + ": STEP").c_str(), [&] {
     STEPControl_Writer writer;  // initialises the STEP statics
     const StaticSetting step_unit("write.step.unit", unit.occt);
@@ -121,9 +123,15 @@ void write_step(const std::string& path, const DocumentShapes& s) {
     if (model.IsNull() || protocol.IsNull()) throw Error(path + ": OCCT's STEP session has no model");
     const auto set = curve_set(model);
     const auto curves = edge_curves(s, set);
-    for (std::size_t i = 0; i < s.edges.size(); ++i)
+    for (std::size_t i = 0; i < s.edges.size(); ++i) {
       if (!s.names[i].empty()) curves[i]->SetName(new TCollection_HAsciiString(s.names[i].c_str()));
-    add_composite_curves(s, model, protocol, set, curves);
+      // closed_curve is "for information only" (ISO 10303-42), but OCCT's reader makes a
+      // closed curve that says .T. periodic, dropping a pole (StepToGeom::MakeBSplineCurve):
+      // a non-periodic curve says .F. so that it reads back as written.
+      const auto basis = Handle(StepGeom_BSplineCurve)::DownCast(curves[i]->BasisCurve());
+      if (!basis.IsNull() && !s.curves[i].is_periodic()) basis->SetClosedCurve(StepData_LFalse);
+    }
+    add_composite_curves(s, model, protocol, set, curves, top);
 
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path + ": cannot be opened for writing");
@@ -134,6 +142,7 @@ void write_step(const std::string& path, const DocumentShapes& s) {
     out.flush();
     if (!out) throw Error(path + ": writing failed");
   });
+  return top.notes;
 }
 
 }  // namespace castel::occt::detail

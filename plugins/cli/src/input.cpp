@@ -75,7 +75,10 @@ void require_document_output(const std::string& path, const std::string& command
 
 void write_document_output(const std::string& path, const Document& doc) {
 #if CASTEL_CLI_WITH_OCCT
-  if (is_occt_file(path)) return occt::write_file(path, doc);
+  if (is_occt_file(path)) {
+    for (const auto& note : occt::write_file(path, doc)) std::cerr << "castel: warning: " << path << ": " << note << "\n";
+    return;
+  }
 #endif
   write_output(path, json::write_document(doc));
 }

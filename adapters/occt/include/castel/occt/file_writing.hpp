@@ -8,6 +8,7 @@
 #include <TopoDS_Shape.hxx>
 
 #include <string>
+#include <vector>
 
 #include "castel/document.hpp"
 
@@ -17,10 +18,13 @@ namespace castel::occt {
 /// wire runs them), in a compound. 2D curves lie in the plane z = 0.
 TopoDS_Shape to_occt_shape(const Document& doc);
 
-/// By the extension (file_format): STEP as a geometric curve set, IGES with an entity 126
-/// per curve, BREP as to_occt_shape writes it. The document's unit becomes the file's.
-/// Throws castel::Error naming the file and the curve at fault (degree above 25, an interior
-/// break, a real OCCT cannot print exactly, a file that cannot be written).
-void write_file(const std::string& path, const Document& doc);
+/// By the extension (file_format): STEP as a geometric curve set (wires as composite curves),
+/// IGES with an entity 126 per curve (wires as composite curves, 102), BREP as to_occt_shape
+/// makes it. The document's unit becomes the file's. STEP and IGES hold each curve once:
+/// a wire that would use a curve a second time (one an earlier wire holds, or the same curve
+/// twice) is not written, and the returned notes say so. Throws castel::Error naming the
+/// file and the curve at fault (degree above 25, an interior break, a real OCCT cannot
+/// print exactly, a file that cannot be written).
+std::vector<std::string> write_file(const std::string& path, const Document& doc);
 
 }  // namespace castel::occt
