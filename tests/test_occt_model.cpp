@@ -477,3 +477,27 @@ BOOST_AUTO_TEST_CASE(real_files_written_back_keep_every_curve) {
     }
   }
 }
+
+// A curve OCCT's reader cannot build (decreasing knots, wrong multiplicities) throws inside
+// OCCT's translation, which catches it and goes on ("Entity not mapped to TopoDS"; inside a
+// composite curve, "Curve can not be translated"): castel passes that on and reads the rest.
+BOOST_AUTO_TEST_CASE(a_broken_curve_is_reported_and_the_rest_read) {
+  DocumentOf<3> doc;
+  doc.curves.emplace_back("a", BezierSource<3>{{{{0, 0, 0}}, {{1, 1, 0}}, {{2, 1, 0}}, {{3, 0, 0}}}, {}});
+  doc.curves.emplace_back("b", BezierSource<3>{{{{3, 0, 0}}, {{4, -1, 0}}, {{5, 0, 0}}}, {}});
+  const std::string good = temp_file("good.stp", "");
+  BOOST_TEST(occt::write_file(good, Document(doc)).empty());
+  std::string text = slurp(good);
+  const std::string knots = "(4,4),(0.000000000000000E+00,1.0000000000000000)";
+  const auto at = text.find(knots);
+  BOOST_REQUIRE_MESSAGE(at != std::string::npos, text);
+  text.replace(at, knots.size(), "(4,9),(1.0000000000000000,0.000000000000000E+00)");
+  const std::string bad = temp_file("bad_knots.stp", text);
+  const occt::Model m = occt::read_model(bad);
+  BOOST_TEST(m.curves.size() == 1u);
+  BOOST_TEST(m.curves[0].curve.degree() == 2);
+  BOOST_REQUIRE(m.warnings.size() == 1u);
+  BOOST_TEST(m.warnings[0].find("Entity not mapped to TopoDS") != std::string::npos, m.warnings[0]);
+  fs::remove(good);
+  fs::remove(bad);
+}

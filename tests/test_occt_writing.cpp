@@ -280,13 +280,13 @@ void check_round_trips(const DocumentOf<D>& doc, const std::string& stem) {
     for (std::size_t i = 0; i < f.size(); ++i) {
       const auto& e = expected[i];
       // What does not come back bit for bit, and why:
-      // - a periodic rational curve in STEP and IGES: OCCT's writers unperiodize it
-      //   (Geom_BSplineCurve::SetNotPeriodic in GeomToStep_MakeBoundedCurve and GeomToIGES),
-      //   which moves some poles by an ulp: the same shape to 1e-12;
+      // - a periodic rational curve in IGES: OCCT's writer unperiodizes it
+      //   (Geom_BSplineCurve::SetNotPeriodic in GeomToIGES), which moves some poles by an
+      //   ulp: the same shape to 1e-12 (castel gives STEP the unwrapped form: exact);
       // - an unclamped or periodic curve in IGES: the reader clamps every curve to its
       //   parameter range (Segment in IGESToBRep_BasicCurve::TransferBSplineCurve): the same
       //   shape, and the file holds castel's reals (poles and weights; knots when unclamped).
-      const bool periodic_rational = ext != "brep" && e.is_periodic() && e.is_rational();
+      const bool periodic_rational = ext == "igs" && e.is_periodic() && e.is_rational();
       if (periodic_rational || (ext == "igs" && !clamped(e)))
         BOOST_TEST(same_shape_among(e, read), ext << ": " << doc.curves[i].name << " keeps its shape");
       else
