@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -279,6 +280,23 @@ std::string format_worst(const std::array<Worst, 4>& w) {
   return out.str();
 }
 
+// The limits every report must keep: castel within 1e-12 of the exact value (relative to S0,
+// and for D1..D3 to S alone), and where castel and OCCT differ by more, OCCT the further off.
+void check_report(const FileReport& report) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Worst& w = report.castel_exact[k];
+    BOOST_TEST(w.value <= limit, "D" << k << " of castel is " << w.value << " of the size from the exact value at t = "
+                                     << w.t << " on edge " << w.edge);
+    const Worst& x = report.unexplained[k];
+    BOOST_TEST(x.value == 0.0, "D" << k << " of castel and OCCT differ by " << x.value << " of the size at t = "
+                                   << x.t << " on edge " << x.edge << ", and OCCT is not the further from exact");
+    if (k == 0) continue;
+    const Worst& v = report.castel_invariant[k];
+    BOOST_TEST(v.value <= limit, "D" << k << " of castel is " << v.value << " of S (not S0) from the exact value at t = "
+                                     << v.t << " on edge " << v.edge);
+  }
+}
+
 // Reads one file, checks every B-spline edge and prints what it found.
 void check_file(const fs::path& path) {
   BOOST_TEST_CONTEXT(path.string()) {
@@ -329,18 +347,7 @@ void check_file(const fs::path& path) {
                        << format_worst(report.castel_invariant) << "; OCCT overruled at " << report.occt_overruled
                        << " (sample, order) pairs; read " << ms(read - start) << " ms, checked "
                        << ms(done - read) << " ms");
-    for (std::size_t k = 0; k < 4; ++k) {
-      const Worst& w = report.castel_exact[k];
-      BOOST_TEST(w.value <= limit, "D" << k << " of castel is " << w.value << " of the size from the exact value at t = "
-                                       << w.t << " on edge " << w.edge);
-      const Worst& x = report.unexplained[k];
-      BOOST_TEST(x.value == 0.0, "D" << k << " of castel and OCCT differ by " << x.value << " of the size at t = "
-                                     << x.t << " on edge " << x.edge << ", and OCCT is not the further from exact");
-      if (k == 0) continue;
-      const Worst& v = report.castel_invariant[k];
-      BOOST_TEST(v.value <= limit, "D" << k << " of castel is " << v.value << " of S (not S0) from the exact value at t = "
-                                       << v.t << " on edge " << v.edge);
-    }
+    check_report(report);
   }
 }
 
@@ -399,4 +406,40 @@ BOOST_AUTO_TEST_CASE(occt_misc_samples_agree_with_geom_bspline_curve) {
     return;
   }
   for (const auto& f : cad_files(folder)) check_file(f);
+}
+
+// Random curves of every degree OCCT takes, 1 to 25, rational and not, with interior knots
+// of every multiplicity up to the degree, poles in boxes of size 10^[-2, 3] up to twice their
+// size from the origin: the same limits as the real files.
+BOOST_AUTO_TEST_CASE(random_curves_of_degree_1_to_25_agree_with_geom_bspline_curve) {
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-2.0, 3.0), log_w(std::log(0.25), std::log(4.0));
+  FileReport report;
+  std::size_t index = 0;
+  for (int p = 1; p <= 25; ++p)
+    for (int rational = 0; rational <= 1; ++rational) {
+      std::vector<double> knots(static_cast<std::size_t>(p) + 1, 0.0);
+      const int spans = 1 + static_cast<int>(rng() % 4);
+      for (int j = 1; j < spans; ++j) {
+        const int m = 1 + static_cast<int>(rng() % static_cast<unsigned>(p));  // up to p: C0 at most
+        knots.insert(knots.end(), static_cast<std::size_t>(m), static_cast<double>(j) / spans + 0.01 * unit(rng));
+      }
+      knots.insert(knots.end(), static_cast<std::size_t>(p) + 1, 1.0);
+      const std::size_t n = knots.size() - static_cast<std::size_t>(p) - 1;
+      const double size = std::pow(10.0, exponent(rng));
+      const Vec3 centre{{2 * size * unit(rng), 2 * size * unit(rng), 2 * size * unit(rng)}};
+      std::vector<Vec3> poles(n);
+      for (auto& P : poles) P = centre + Vec3{{size * unit(rng), size * unit(rng), size * unit(rng)}};
+      std::vector<double> weights;
+      if (rational == 1)
+        for (std::size_t i = 0; i < n; ++i) weights.push_back(std::exp(log_w(rng)));
+      check_curve(occt::to_occt(BSpline<3>(p, knots, poles, weights)), ++index, report);
+    }
+  BOOST_TEST_MESSAGE("random curves: " << report.curves << " curves, " << report.samples
+                     << " samples; worst error / size D0..D3: castel-OCCT " << format_worst(report.castel_occt)
+                     << ", castel-exact " << format_worst(report.castel_exact) << ", OCCT-exact "
+                     << format_worst(report.occt_exact) << "; OCCT overruled at " << report.occt_overruled
+                     << " (sample, order) pairs");
+  BOOST_TEST(report.curves == 50u);
+  check_report(report);
 }
