@@ -1,6 +1,34 @@
 # One Boost.Test executable per module: tests/test_<module>.cpp.
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
+# The team's real STEP and IGES files (../shared/data/real beside the project). A fresh clone
+# elsewhere finds them beside the repository it was cloned from; CASTEL_REAL_DATA (cache or
+# environment) names them directly. Without them the tests that read them are skipped, and
+# say so.
+set(CASTEL_REAL_DATA "$ENV{CASTEL_REAL_DATA}" CACHE PATH "folder of the team's real STEP/IGES files")
+if(NOT CASTEL_REAL_DATA)
+  set(_candidates ${PROJECT_SOURCE_DIR}/../shared/data/real)
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} config --get remote.origin.url
+                    OUTPUT_VARIABLE _origin OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_origin AND IS_DIRECTORY "${_origin}")
+      list(APPEND _candidates ${_origin}/../shared/data/real)
+    endif()
+  endif()
+  foreach(dir ${_candidates})
+    if(IS_DIRECTORY ${dir} AND NOT CASTEL_REAL_DATA)
+      get_filename_component(CASTEL_REAL_DATA ${dir} REALPATH)
+    endif()
+  endforeach()
+endif()
+if(CASTEL_REAL_DATA)
+  message(STATUS "castel: real STEP/IGES files in ${CASTEL_REAL_DATA}")
+else()
+  message(WARNING "castel: the team's real STEP/IGES files were not found (../shared/data/real); "
+                  "the tests that read them are skipped. Set CASTEL_REAL_DATA to their folder.")
+endif()
+
 file(GLOB CASTEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${CASTEL_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -24,7 +52,7 @@ foreach(src ${CASTEL_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE castel::kernel castel::json Boost::unit_test_framework
                         castel_warnings)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
-                             CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                             CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CASTEL_REAL_DATA="${CASTEL_REAL_DATA}")
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
 endforeach()
 

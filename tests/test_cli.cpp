@@ -11,6 +11,7 @@
 
 #include "castel/json/document_json.hpp"
 #if CASTEL_TEST_WITH_OCCT
+#include "support_files.hpp"
 #include "support_occt.hpp"
 #endif
 
@@ -302,10 +303,10 @@ BOOST_AUTO_TEST_CASE(convert_keeps_names_unique) {
 // STEP, IGES and BREP files through the commands: info counts what OCCT's own exploration
 // counts, convert writes and reads them keeping every number, eval prints only JSON.
 namespace {
-const std::string real_files = CASTEL_SOURCE_DIR "/../shared/data/real/";
+const std::string real_files = castel::test::real_files_dir().string() + "/";
 }
 
-BOOST_AUTO_TEST_CASE(info_on_real_files_counts_what_occt_explores) {
+BOOST_AUTO_TEST_CASE(info_on_real_files_counts_what_occt_explores, *boost::unit_test::precondition(castel::test::have_real_files())) {
   for (const std::string file : {"occt_screw.stp", "key_k1_catia.stp", "occt_hammer.igs", "napa_hull_patches.igs"}) {
     const Run r = cli("info " + real_files + file);
     BOOST_TEST(r.code == 0, r.err);
@@ -366,7 +367,7 @@ BOOST_AUTO_TEST_CASE(convert_writes_and_reads_step_iges_and_brep) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(eval_on_a_step_file_prints_only_json) {
+BOOST_AUTO_TEST_CASE(eval_on_a_step_file_prints_only_json, *boost::unit_test::precondition(castel::test::have_real_files())) {
   const Run r = cli("eval " + real_files + "occt_screw.stp --n 3 --derivs 1 --curve 0");
   BOOST_TEST(r.code == 0, r.err);
   const auto j = nlohmann::json::parse(r.out);  // OCCT's own messages stay out of stdout
@@ -389,5 +390,13 @@ BOOST_AUTO_TEST_CASE(bad_cad_files_exit_2) {
   }
   const Run dir = cli(std::string("eval ") + CASTEL_TEST_TMP + " --n 2");
   BOOST_TEST(dir.code == 2);
+  // A parameter line shifted by a shortened real made OCCT 7.6.3's IGES reader segfault
+  // (IGESGeom_BSplineCurve::Init): with OCCT's signal handlers it reports the entity instead.
+  const Run shifted = cli("info " CASTEL_SOURCE_DIR "/tests/data/bad/shifted_parameter_segfault.igs");
+  BOOST_TEST(shifted.code == 0, shifted.err);
+  BOOST_TEST(shifted.out.find(": IGES, 3D, units mm, 0 faces, 0 edges: 0 curves") != std::string::npos, shifted.out);
+  BOOST_TEST(shifted.out.find("OCCT fail: Parameter data : parameter 2 (Degree of basis functions)") != std::string::npos,
+             shifted.out);
+  BOOST_TEST(shifted.out.find("OCCT made no edge of entity D1 (IGESBasic_Group)") != std::string::npos, shifted.out);
 }
 #endif

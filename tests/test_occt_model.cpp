@@ -42,6 +42,7 @@
 #include "castel/occt/model.hpp"
 #include "support.hpp"
 #include "support_bspline.hpp"
+#include "support_files.hpp"
 #include "support_occt.hpp"
 
 // Edges as castel curves (location, range, orientation), and whole STEP, IGES and BREP files
@@ -53,7 +54,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path real_dir = fs::path(CASTEL_SOURCE_DIR) / ".." / "shared" / "data" / "real";
+const fs::path real_dir = test::real_files_dir();
 const fs::path occt_samples = "/usr/share/opencascade/data";
 
 double distance(const Vec3& a, const gp_Pnt& b) { return std::hypot(a[0] - b.X(), a[1] - b.Y(), a[2] - b.Z()); }
@@ -211,11 +212,11 @@ BOOST_AUTO_TEST_CASE(edges_without_a_curve_are_reported) {
 // where OCCT's edge is, at the same parameter (B-splines) or at its ends (the rest; a conic's
 // B-spline parameter is OCCT's rational one, not the angle).
 BOOST_AUTO_TEST_CASE(real_files_read_as_occt_explores_them) {
-  BOOST_REQUIRE_MESSAGE(fs::is_directory(real_dir), "the shared real files are missing: " << real_dir);
-  std::vector<fs::path> files = files_in(real_dir, false);
+  std::vector<fs::path> files = test::have_real_files()(0) ? files_in(real_dir, false) : std::vector<fs::path>{};
+  if (files.empty()) BOOST_TEST_MESSAGE("the team's real files were not found: OCCT's samples only");
   const auto samples = files_in(occt_samples, true);
   files.insert(files.end(), samples.begin(), samples.end());
-  BOOST_TEST(files.size() >= 40u);
+  BOOST_TEST(files.size() >= 40u);  // 40 real files, 41 OCCT samples
   for (const auto& file : files) {
     BOOST_TEST_CONTEXT(file.filename().string()) {
       const occt::Model m = occt::read_model(file.string());
@@ -279,7 +280,7 @@ BOOST_AUTO_TEST_CASE(real_files_read_as_occt_explores_them) {
 // CONVERSION_BASED_UNIT('FOOT'), as1_proe_analytic.stp ('INCH'), spaceship_s1_alias.stp
 // SI_UNIT(.CENTI.,.METRE.), t4m_prostep.stp SI_UNIT($,.METRE.), surf114.igs unit flag 1,
 // dtmb5415_hull.igs unit flag 6).
-BOOST_AUTO_TEST_CASE(length_units_are_the_files_own) {
+BOOST_AUTO_TEST_CASE(length_units_are_the_files_own, *boost::unit_test::precondition(test::have_real_files())) {
   const std::map<std::string, std::string> units{{"fuselage.stp", "ft"},        {"as1_proe_analytic.stp", "inch"},
                                                  {"spaceship_s1_alias.stp", "cm"}, {"t4m_prostep.stp", "m"},
                                                  {"surf114.igs", "inch"},        {"dtmb5415_hull.igs", "m"},
@@ -287,7 +288,7 @@ BOOST_AUTO_TEST_CASE(length_units_are_the_files_own) {
   for (const auto& [file, unit] : units) BOOST_TEST(occt::read_model((real_dir / file).string()).units == unit, file);
 }
 
-BOOST_AUTO_TEST_CASE(names_come_from_the_file) {
+BOOST_AUTO_TEST_CASE(names_come_from_the_file, *boost::unit_test::precondition(test::have_real_files())) {
   // Rhino writes a name property (406 form 15) per curve; Alias names every STEP edge curve.
   const occt::Model rhino = occt::read_model((real_dir / "rhino_free_curves.igs").string());
   const std::string rhino_text = slurp(real_dir / "rhino_free_curves.igs");
@@ -307,7 +308,7 @@ BOOST_AUTO_TEST_CASE(names_come_from_the_file) {
   BOOST_TEST(named == alias.curves.size());
 }
 
-BOOST_AUTO_TEST_CASE(raw_reading_skips_the_healing) {
+BOOST_AUTO_TEST_CASE(raw_reading_skips_the_healing, *boost::unit_test::precondition(test::have_real_files())) {
   // b1_euclid.stp has 1161 EDGE_CURVE and 414 ADVANCED_FACE entities (counted in its text);
   // OCCT's healing adds a face and 17 edges.
   const std::string file = (real_dir / "b1_euclid.stp").string();
@@ -329,7 +330,7 @@ BOOST_AUTO_TEST_CASE(raw_reading_skips_the_healing) {
   BOOST_TEST(std::string(Interface_Static::CVal("read.step.sequence")) == "FromSTEP");
 }
 
-BOOST_AUTO_TEST_CASE(a_model_becomes_a_document) {
+BOOST_AUTO_TEST_CASE(a_model_becomes_a_document, *boost::unit_test::precondition(test::have_real_files())) {
   const occt::Model m = occt::read_model((real_dir / "occt_screw.stp").string());
   const DocumentOf<3> doc = occt::to_document(m);
   BOOST_TEST(doc.units == "mm");
@@ -348,7 +349,7 @@ BOOST_AUTO_TEST_CASE(a_model_becomes_a_document) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(the_progress_bar_goes_to_stderr) {
+BOOST_AUTO_TEST_CASE(the_progress_bar_goes_to_stderr, *boost::unit_test::precondition(test::have_real_files())) {
   const std::string log = temp_file("stderr.txt", "");
   std::fflush(stderr);
   const int saved = ::dup(2);
@@ -388,12 +389,12 @@ BOOST_AUTO_TEST_CASE(bad_files_say_what_is_wrong) {
     fs::remove(f);
   }
   // Truncated in the middle of its data section.
-  const std::string screw = slurp(real_dir / "occt_screw.stp");
+  const std::string screw = slurp(occt_samples / "step" / "screw.step");  // occt-misc
   const std::string cut = temp_file("cut.stp", screw.substr(0, screw.size() / 2));
   BOOST_TEST(read(cut).rfind(cut + ": OCCT cannot read it as STEP; OCCT: ERR StepFile : Undefined Parsing: Line ", 0) == 0u,
              read(cut));
   BOOST_TEST(read(cut).find("unexpected end of file") != std::string::npos, read(cut));
-  const std::string hammer = slurp(real_dir / "occt_hammer.igs");
+  const std::string hammer = slurp(occt_samples / "iges" / "hammer.iges");
   const std::string cut_iges = temp_file("cut.igs", hammer.substr(0, 20000));
   BOOST_TEST(read(cut_iges) == cut_iges + ": OCCT transferred no shape from the file");
   fs::remove(cut_iges);
@@ -436,7 +437,7 @@ double largest_distance(const BSpline<3>& a, const BSpline<3>& b) {
 // curves: bit for bit, except where OCCT's writers or readers re-form a curve (periodic
 // rational curves in STEP and IGES, unclamped and periodic ones in IGES), which come back
 // within 1e-12 of the size. Each curve is written once (the faces' wires share them).
-BOOST_AUTO_TEST_CASE(real_files_written_back_keep_every_curve) {
+BOOST_AUTO_TEST_CASE(real_files_written_back_keep_every_curve, *boost::unit_test::precondition(test::have_real_files())) {
   for (const auto& file : files_in(real_dir, false)) {
     if (file.extension() == ".brep") continue;
     BOOST_TEST_CONTEXT(file.filename().string()) {
@@ -500,4 +501,19 @@ BOOST_AUTO_TEST_CASE(a_broken_curve_is_reported_and_the_rest_read) {
   BOOST_TEST(m.warnings[0].find("Entity not mapped to TopoDS") != std::string::npos, m.warnings[0]);
   fs::remove(good);
   fs::remove(bad);
+}
+
+// Malformed files found in review, kept in tests/data/bad: one with knots out of order loses
+// that curve, and says which entity; a BREP file whose curve table is broken says what OCCT
+// said (it prints it on std::cout, which castel takes in). (The IGES file that made OCCT's
+// reader segfault is test_cli's: Boost.Test's own signal handling would catch the fault
+// before OCCT's handlers do.)
+BOOST_AUTO_TEST_CASE(malformed_files_are_reported) {
+  const fs::path bad = fs::path(CASTEL_SOURCE_DIR) / "tests" / "data" / "bad";
+  const occt::Model knots = occt::read_model((bad / "knots_out_of_order.igs").string());
+  BOOST_TEST(knots.curves.size() == 2u);
+  BOOST_TEST((std::find(knots.warnings.begin(), knots.warnings.end(), "OCCT fail: Knots are not in ascending order (D5)") !=
+              knots.warnings.end()));
+  const std::string brep = (bad / "no_surface_table.brep").string();
+  BOOST_TEST(error_message([&] { occt::read_model(brep); }) == brep + ": OCCT cannot read it as BREP (Not a surface table)");
 }

@@ -36,6 +36,7 @@
 #include "castel/bspline.hpp"
 #include "castel/error.hpp"
 #include "castel/occt/bspline_conversion.hpp"
+#include "support_files.hpp"
 #include "support_occt.hpp"
 
 // Every B-spline edge of the real STEP, IGES and BREP files (../shared/data/real and
@@ -391,8 +392,8 @@ BOOST_AUTO_TEST_CASE(reference_is_exact_on_known_curves) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(real_files_agree_with_geom_bspline_curve) {
-  const fs::path folder = fs::path(CASTEL_SOURCE_DIR) / ".." / "shared" / "data" / "real";
+BOOST_AUTO_TEST_CASE(real_files_agree_with_geom_bspline_curve, *boost::unit_test::precondition(test::have_real_files())) {
+  const fs::path folder = test::real_files_dir();
   BOOST_REQUIRE_MESSAGE(fs::is_directory(folder), "the team's real files are missing: no folder " << folder.string());
   const auto files = cad_files(folder);
   BOOST_REQUIRE_MESSAGE(!files.empty(), "no .stp/.step/.igs/.iges/.brep file in " << folder.string());

@@ -362,8 +362,8 @@ BOOST_AUTO_TEST_CASE(wires_become_wires_with_shared_vertices) {
       // "side", so the wire is left out, and said so; the curves are written.
       BOOST_TEST(!chained);
       BOOST_REQUIRE(notes.size() == 1u);
-      BOOST_TEST(notes[0] == "wires[0] 'outline' is not written as a wire in IGES (its curves are): it runs curve 1 "
-                             "reversed, and IGES keeps a reversed copy of it");
+      BOOST_TEST(notes[0] == "wires[0] 'outline' is not written as a wire in IGES (its curves are): it runs "
+                             "curves[1] 'side' reversed, and IGES keeps a reversed copy of it");
       continue;
     }
     BOOST_TEST(notes.empty(), ext);

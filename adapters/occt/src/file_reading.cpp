@@ -12,6 +12,7 @@
 #include <Interface_Check.hxx>
 #include <Interface_CheckIterator.hxx>
 #include <Interface_EntityIterator.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <Message_ProgressScope.hxx>
 #include <Resource_Manager.hxx>
@@ -25,7 +26,9 @@
 #include <StepShape_EdgeCurve.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TCollection_HAsciiString.hxx>
+#include <TopAbs.hxx>
 #include <TopAbs_ShapeEnum.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS_Iterator.hxx>
 #include <TransferBRep.hxx>
 #include <Transfer_Binder.hxx>
@@ -34,7 +37,10 @@
 #include <XSControl_WorkSession.hxx>
 
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <map>
+#include <vector>
 #include <optional>
 
 #include "castel/error.hpp"
@@ -58,17 +64,38 @@ std::string healing(const char* resource, const char* healing_sequence, bool hea
   return raw_sequence;
 }
 
-void add_checks(const Interface_CheckIterator& checks, std::map<std::string, int>& counts) {
+// OCCT's check messages by text, with the entities they are about (#12 in STEP, D7 in IGES).
+using Checks = std::map<std::string, std::vector<std::string>>;
+
+void add_checks(const Interface_CheckIterator& checks, const Handle(Interface_InterfaceModel)& model, Checks& out) {
   for (checks.Start(); checks.More(); checks.Next()) {
     const Handle(Interface_Check)& check = checks.Value();
-    for (Standard_Integer i = 1; i <= check->NbFails(); ++i) ++counts[std::string("fail: ") + check->CFail(i)];
-    for (Standard_Integer i = 1; i <= check->NbWarnings(); ++i) ++counts[std::string("warning: ") + check->CWarning(i)];
+    std::string where;
+    if (!model.IsNull() && checks.Number() > 0 && checks.Number() <= model->NbEntities())
+      if (const auto label = model->StringLabel(model->Value(checks.Number())); !label.IsNull()) where = label->ToCString();
+    for (Standard_Integer i = 1; i <= check->NbFails(); ++i) out[std::string("fail: ") + check->CFail(i)].push_back(where);
+    for (Standard_Integer i = 1; i <= check->NbWarnings(); ++i)
+      out[std::string("warning: ") + check->CWarning(i)].push_back(where);
   }
 }
 
-void append_counts(const std::map<std::string, int>& counts, std::vector<std::string>& out) {
-  for (const auto& [text, n] : counts)
-    out.push_back(n == 1 ? "OCCT " + text : "OCCT " + text + " (" + std::to_string(n) + " entities)");
+// "OCCT fail: text (D7, D9)", "OCCT warning: text (40 entities: #12, #15, #20, ...)".
+void append_checks(const Checks& checks, std::vector<std::string>& out) {
+  for (const auto& [text, where] : checks) {
+    std::vector<std::string> labels;
+    for (const auto& w : where)
+      if (!w.empty()) labels.push_back(w);
+    std::string line = "OCCT " + text;
+    if (!labels.empty()) {
+      line += " (";
+      if (where.size() > 5) line += std::to_string(where.size()) + " entities: ";
+      for (std::size_t i = 0; i < labels.size() && i < 5; ++i) line += (i ? ", " : "") + labels[i];
+      line += labels.size() > 5 ? ", ...)" : ")";
+    } else if (where.size() > 1) {
+      line += " (" + std::to_string(where.size()) + " times)";
+    }
+    out.push_back(line);
+  }
 }
 
 std::string text_of(const Handle(TCollection_HAsciiString)& s) {
@@ -152,12 +179,26 @@ void check_status(IFSelect_ReturnStatus status, const std::string& path, const c
 
 template <class Reader>
 void transfer(Reader& reader, const std::string& path, const Message_ProgressRange& progress, ReadShape& out) {
-  std::map<std::string, int> counts;
-  add_checks(reader.WS()->ModelCheckList(), counts);
+  const Handle(Interface_InterfaceModel) model = reader.Model();
+  Checks checks;
+  add_checks(reader.WS()->ModelCheckList(), model, checks);
   if (reader.NbRootsForTransfer() == 0) throw Error(path + ": the file holds no shape that OCCT can transfer");
   reader.TransferRoots(progress);
-  add_checks(reader.WS()->TransferReader()->TransientProcess()->CheckList(Standard_False), counts);
-  append_counts(counts, out.warnings);
+  const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
+  add_checks(process->CheckList(Standard_False), model, checks);
+  append_checks(checks, out.warnings);
+  // What OCCT did not translate is said, not dropped: a curve entity OCCT could not build
+  // (knots out of order, a segfault caught while reading it) gives no shape.
+  for (Standard_Integer i = 1; i <= reader.NbRootsForTransfer(); ++i) {
+    const Handle(Standard_Transient) root = reader.RootForTransfer(i);
+    const Handle(Transfer_Binder) binder = process->Find(root);
+    const TopoDS_Shape shape = binder.IsNull() || !binder->HasResult() ? TopoDS_Shape() : TransferBRep::ShapeResult(binder);
+    if (!shape.IsNull() && TopExp_Explorer(shape, TopAbs_EDGE).More()) continue;
+    const auto label = model->StringLabel(root);
+    out.warnings.push_back(std::string("OCCT made no edge of entity ") + (label.IsNull() ? "?" : label->ToCString()) +
+                           " (" + root->DynamicType()->Name() + ")" +
+                           (shape.IsNull() ? "" : std::string(": it gave a ") + TopAbs::ShapeTypeToString(shape.ShapeType())));
+  }
   out.shape = reader.OneShape();
   if (out.shape.IsNull()) throw Error(path + ": OCCT transferred no shape from the file");
 }
@@ -209,6 +250,12 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
   collect_names(reader, iges_name, no_segment_names, out);
 }
 
+std::string first_line(const std::string& text) {
+  const auto start = text.find_first_not_of(" \n\r");
+  if (start == std::string::npos) return "";
+  return text.substr(start, text.find_first_of("\n\r", start) - start);
+}
+
 void read_brep(const std::string& path, const Message_ProgressRange& progress, ReadShape& out) {
   // OCCT looks for its version line through the whole file, and prints to stdout when it
   // finds none: a BREP file names it on its first lines.
@@ -218,8 +265,14 @@ void read_brep(const std::string& path, const Message_ProgressRange& progress, R
   if (head.find("CASCADE Topology V") == std::string::npos)
     throw Error(path + ": not an OCCT BREP file (no 'CASCADE Topology' line at its start)");
   BRep_Builder builder;
+  // BRepTools_ShapeSet writes its complaints ("Not a TShape table") to std::cout itself.
+  std::ostringstream said;
+  struct RestoreCout {
+    std::streambuf* buffer;
+    ~RestoreCout() { std::cout.rdbuf(buffer); }
+  } restore{std::cout.rdbuf(said.rdbuf())};
   if (!BRepTools::Read(out.shape, path.c_str(), builder, progress) || out.shape.IsNull())
-    throw Error(path + ": OCCT cannot read it as BREP");
+    throw Error(path + ": OCCT cannot read it as BREP" + (said.str().empty() ? "" : " (" + first_line(said.str()) + ")"));
   out.warnings.push_back("BREP files carry no length unit: mm assumed");
 }
 

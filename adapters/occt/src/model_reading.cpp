@@ -72,6 +72,7 @@ FileFormat file_format(const std::string& path) {
 Model read_model(const std::string& path, const ReadOptions& options) {
   const FileFormat format = file_format(path);
   check_readable(path);
+  detail::convert_signals();
   Model model;
   model.file = path;
   model.format = format;

@@ -2,6 +2,7 @@
 // poles and weights move between castel's vectors and OCCT's 1-based arrays.
 #pragma once
 
+#include <OSD.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
@@ -11,6 +12,7 @@
 
 #include <type_traits>
 
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +21,15 @@
 #include "castel/vec.hpp"
 
 namespace castel::occt::detail {
+
+// Once per process, OCCT's signal handlers (OSD::SetSignal): a segmentation fault inside
+// OCCT's readers (seen on malformed IGES) then becomes an exception that OCCT's own
+// OCC_CATCH_SIGNALS blocks catch and report, instead of killing the process. Floating-point
+// traps stay off. The handlers are process-wide: a program using castel::occt gets them.
+inline void convert_signals() {
+  static std::once_flag once;
+  std::call_once(once, [] { OSD::SetSignal(Standard_False); });
+}
 
 // Runs f, turning any OCCT exception into a castel::Error that carries OCCT's message.
 template <class F>

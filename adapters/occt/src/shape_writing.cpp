@@ -3,6 +3,7 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
+#include <Precision.hxx>
 #include <TopExp.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Vertex.hxx>
@@ -16,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "castel/bspline_decomposition.hpp"
 #include "castel/canonical_conversion.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
@@ -47,9 +49,7 @@ BSpline<3> lifted(const BSpline<D>& c) {
 template <int D>
 BSpline<3> as_bspline_3d(const Bezier<D>& c) {
   if (c.degree() < 1) throw Error("a Bezier curve of degree 0 (one point) has no edge");
-  std::vector<double> knots(static_cast<std::size_t>(c.degree()) + 1, 0.0);
-  knots.resize(2 * knots.size(), 1.0);
-  return BSpline<3>(c.degree(), std::move(knots), lifted(c.poles()), c.weights());
+  return lifted(to_bspline(c));
 }
 
 template <int D>
@@ -75,6 +75,10 @@ void add_curves(const DocumentOf<D>& doc, DocumentShapes& out) {
     out.names.push_back(dc.name);
     try {
       out.curves.push_back(std::visit([](const auto& c) { return as_bspline_3d(c); }, dc.curve));
+      // OCCT's writers leave out an edge whose poles are all one point, without a word.
+      const auto& poles = out.curves.back().poles();
+      if (std::all_of(poles.begin(), poles.end(), [&](const Vec3& p) { return norm(p - poles[0]) <= Precision::Confusion(); }))
+        throw Error("all its poles are within 1e-7 of one point: a curve of zero length makes no edge");
       out.occt_curves.push_back(to_occt(out.curves.back()));
     } catch (const Error& e) {
       throw Error(out.labels.back() + ": " + e.what());
@@ -186,16 +190,18 @@ TopLevel top_level(const DocumentShapes& s, const char* format) {
     std::string clash;
     for (std::size_t k = 0; k < cs.size() && clash.empty(); ++k) {
       if (owner[cs[k]] != SIZE_MAX)
-        clash = "its curve " + std::to_string(cs[k]) + " is in wire " + std::to_string(owner[cs[k]]) +
-                " already, and the reader would make a second edge of it";
+        clash = s.labels[cs[k]] + " is in wires[" + std::to_string(owner[cs[k]]) +
+                "] already, and the reader would make a second edge of it";
       else if (std::count(cs.begin(), cs.end(), cs[k]) > 1)
-        clash = "it runs its curve " + std::to_string(cs[k]) + " twice, and the reader would make a second edge of it";
+        clash = "it runs " + s.labels[cs[k]] + " twice, and the reader would make a second edge of it";
       else if (k + 1 < cs.size() &&
                !TopExp::LastVertex(wire_edge(s, w, k), Standard_True).IsSame(TopExp::FirstVertex(wire_edge(s, w, k + 1), Standard_True)))
-        clash = "curves " + std::to_string(cs[k]) + " and " + std::to_string(cs[k + 1]) +
+        clash = s.labels[cs[k]] + " and " + s.labels[cs[k + 1]] +
                 " do not meet (within 1e-7), and the reader would move them to close the gap";
+      else if (std::string(format) == "IGES" && cs.size() == 1)
+        clash = "it has one curve, and OCCT writes a one-edge wire as the edge alone";
       else if (std::string(format) == "IGES" && s.wire_reversed[w][k])
-        clash = "it runs curve " + std::to_string(cs[k]) + " reversed, and IGES keeps a reversed copy of it";
+        clash = "it runs " + s.labels[cs[k]] + " reversed, and IGES keeps a reversed copy of it";
     }
     const std::string label = "wires[" + std::to_string(w) + "]" + (s.wire_names[w].empty() ? "" : " '" + s.wire_names[w] + "'");
     if (!clash.empty()) {
