@@ -132,7 +132,8 @@ std::vector<std::vector<std::vector<double>>> sampled_points(const std::string& 
   const Run r = cli("eval " + file + " --n " + std::to_string(n));
   BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
   std::vector<std::vector<std::vector<double>>> out;
-  for (const auto& c : nlohmann::json::parse(r.out)["curves"]) {
+  const auto doc = nlohmann::json::parse(r.out);  // kept alive: parse(...)["curves"] would dangle
+  for (const auto& c : doc["curves"]) {
     out.emplace_back();
     for (const auto& s : c["samples"]) out.back().push_back(s["d"][0].get<std::vector<double>>());
   }
@@ -365,6 +366,32 @@ BOOST_AUTO_TEST_CASE(convert_writes_and_reads_step_iges_and_brep) {
     BOOST_REQUIRE(wires.size() == 1u);
     BOOST_TEST(wires[0]["curves"] == nlohmann::json::parse(json.out)["wires"][0]["curves"], ext);
   }
+}
+
+// Between a document and a file, convert keeps each curve as it is (--to keep): the four
+// periodic curves of families.json stay periodic through BREP and STEP; --to bspline clamps.
+BOOST_AUTO_TEST_CASE(convert_keeps_periodic_curves_in_files) {
+  const std::string families = CASTEL_SOURCE_DIR "/data/samples/families.json";
+  auto periodic = [](const std::string& json) {
+    int n = 0;
+    const auto doc = nlohmann::json::parse(json);  // kept: a range-for over parse(...)["curves"] would dangle
+    for (const auto& c : doc["curves"]) n += c["periodic"].get<bool>() ? 1 : 0;
+    return n;
+  };
+  for (const std::string ext : {"brep", "stp"}) {
+    const std::string file = std::string(CASTEL_TEST_TMP) + "/families." + ext;
+    const Run w = cli("convert " + families + " " + file);
+    BOOST_TEST(w.code == 0, w.err);
+    BOOST_TEST(w.err.find("castel: warning: " + file + ": the document is 2D") == 0u, w.err);
+    const Run back = cli("convert " + file + " -");
+    BOOST_TEST(back.code == 0, back.err);
+    BOOST_TEST(periodic(back.out) == 4, ext);
+    BOOST_TEST(cli("convert " + families + " " + file + " --to bspline").code == 0);
+    BOOST_TEST(periodic(cli("convert " + file + " -").out) == 0, ext);
+  }
+  const Run tol = cli("convert " + families + " x.stp --tol 1e-3");
+  BOOST_TEST(tol.code == 2);
+  BOOST_TEST(tol.err == "castel: error: --tol needs --to bspline or --to bezier\n");
 }
 
 BOOST_AUTO_TEST_CASE(eval_on_a_step_file_prints_only_json, *boost::unit_test::precondition(castel::test::have_real_files())) {

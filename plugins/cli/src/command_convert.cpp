@@ -1,4 +1,5 @@
-// castel convert IN OUT [--to bspline|bezier] [--tol X]: every curve in its canonical form.
+// castel convert IN OUT [--to keep|bspline|bezier] [--tol X]: between curve documents and
+// STEP, IGES and BREP files, every curve as it is or in its canonical form.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,7 +19,7 @@ namespace {
 
 struct ConvertOptions {
   std::string input, output;
-  std::string to = "bspline";
+  std::string to;  // keep, bspline or bezier; unset: keep when a side is a STEP, IGES or BREP file
   double tol = -1.0;  // < 0: exact conversions only, no knot removal
   InputOptions input_options;
 };
@@ -34,6 +35,11 @@ std::string label(const std::string& name, std::size_t index) {
 
 template <int D>
 DocumentOf<D> convert(const DocumentOf<D>& in, const ConvertOptions& o, std::string& report) {
+  if (o.to == "keep") {  // a change of format only: periodic and unclamped B-splines stay so
+    for (std::size_t i = 0; i < in.curves.size(); ++i)
+      report += fmt::format("curve {} ({}): kept\n", label(in.curves[i].name, i), kind_name(in.curves[i].source));
+    return in;
+  }
   DocumentOf<D> out;
   out.units = in.units;
   // Where each input curve went in the output, for the wires.
@@ -124,12 +130,18 @@ Action add_convert(CLI::App& app) {
                   "output curve document (.json; '-' for standard output) or STEP, IGES, BREP file")
       ->required();
   sub->add_flag("--raw", o->input_options.raw, "read STEP and IGES without OCCT's shape healing");
-  sub->add_option("--to", o->to, "bspline (default) or bezier")->check(CLI::IsMember({"bspline", "bezier"}));
+  auto* to = sub->add_option("--to", o->to,
+                             "keep (each curve as it is: the default when IN or OUT is a STEP, IGES or BREP "
+                             "file), bspline (the default between curve documents) or bezier")
+                 ->check(CLI::IsMember({"keep", "bspline", "bezier"}));
   sub->add_option("--tol", o->tol,
                   "allowed change of each curve in model units: inexact conversions must stay within "
                   "it, and B-spline knots that can go within it are removed (default: exact only)")
       ->check(CLI::NonNegativeNumber);
-  return [o]() {
+  auto* tol = sub->get_option("--tol");
+  return [o, to, tol]() {
+    if (to->count() == 0) o->to = is_occt_file(o->input) || is_occt_file(o->output) ? "keep" : "bspline";
+    if (o->to == "keep" && tol->count() > 0) throw Error("--tol needs --to bspline or --to bezier");
     require_document_output(o->output, "convert", true);
     const Document in = read_input(o->input, o->input_options);
     std::string report;
