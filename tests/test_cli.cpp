@@ -158,7 +158,7 @@ BOOST_AUTO_TEST_CASE(convert_writes_the_canonical_bspline) {
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t k = 0; k < a[i].size(); ++k)
       for (std::size_t j = 0; j < 2; ++j)
-        BOOST_TEST(a[i][k][j] == b[i][k][j], boost::test_tools::tolerance(1e-12) << "curve " << i);
+        BOOST_TEST(std::fabs(a[i][k][j] - b[i][k][j]) <= 1e-12 * (1 + std::fabs(a[i][k][j])), "curve " << i);  // sizes ~1..100
 }
 
 // convert --to bezier cuts B-splines at their knots; a wire keeps the pieces in order.

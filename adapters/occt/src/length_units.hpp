@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 #include <optional>
 #include <string>
 
@@ -33,23 +32,16 @@ inline constexpr std::array<LengthUnit, 10> length_units{{
     {"uin", "UIN", 11, 2.54e-5},
 }};
 
-/// By castel's name or OCCT's, in any case.
-inline std::optional<LengthUnit> find_length_unit(std::string name) {
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const auto& u : length_units) {
-    std::string occt = u.occt;
-    std::transform(occt.begin(), occt.end(), occt.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (name == u.castel || name == occt) return u;
-  }
-  return std::nullopt;
+inline std::string lower_case(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
 }
 
-/// The unit whose size in millimetres is within 1e-9 relative of `millimetres`.
-inline std::optional<LengthUnit> length_unit_of_size(double millimetres) {
+/// By castel's name or OCCT's, in any case.
+inline std::optional<LengthUnit> find_length_unit(const std::string& name) {
+  const std::string wanted = lower_case(name);
   for (const auto& u : length_units)
-    if (millimetres > 0 && std::abs(millimetres - u.millimetres) <= 1e-9 * u.millimetres) return u;
+    if (wanted == u.castel || wanted == lower_case(u.occt)) return u;
   return std::nullopt;
 }
 

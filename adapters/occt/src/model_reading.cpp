@@ -21,6 +21,7 @@
 #include "castel/error.hpp"
 #include "castel/occt/edge_conversion.hpp"
 #include "file_reading.hpp"
+#include "length_units.hpp"
 #include "occt_guard.hpp"
 #include "occt_messages.hpp"
 
@@ -29,9 +30,7 @@ namespace castel::occt {
 namespace {
 
 std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
+  return detail::lower_case(std::filesystem::path(path).extension().string());
 }
 
 // What the file system can tell before OCCT sees the file.
@@ -133,12 +132,17 @@ Model read_model(const std::string& path, const ReadOptions& options) {
       for (; explorer.More(); explorer.Next()) {
         ++explored;
         const auto index = static_cast<std::size_t>(edges.FindIndex(explorer.Current()));
-        if (index == 0 || curve_of[index] == SIZE_MAX) continue;  // degenerated or skipped
+        if (index == 0 || curve_of[index] == SIZE_MAX) {  // degenerated (a point) or skipped
+          if (index != 0 && !BRep_Tool::Degenerated(explorer.Current()))
+            model.warnings.push_back("OCCT's wire " + std::to_string(w) + " (TopExp::MapShapes order): its edge " +
+                                     std::to_string(index) + " gave no curve, so the chain has a gap there");
+          continue;
+        }
         mw.curves.push_back(curve_of[index]);
         mw.reversed.push_back(explorer.Orientation() == TopAbs_REVERSED);
       }
       if (explored != in_wire)
-        model.warnings.push_back("wire " + std::to_string(w) + ": OCCT's wire explorer followed " +
+        model.warnings.push_back("OCCT's wire " + std::to_string(w) + " (TopExp::MapShapes order): its explorer followed " +
                                  std::to_string(explored) + " of its " + std::to_string(in_wire) +
                                  " edges (they are not connected end to start)");
       TopoDS_Vertex first, last;
