@@ -7,7 +7,6 @@
 #include <gp_Vec.hxx>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include "castel/de_boor.hpp"
 #include "castel/occt/bspline_conversion.hpp"
 #include "support.hpp"
+#include "support_occt.hpp"
 
 // B-splines to and from Geom_BSplineCurve: a bit-for-bit round trip, and D0..D3 equal to
 // OCCT's on both sides of every knot.
@@ -24,8 +24,6 @@ using namespace castel;
 using castel::test::error_message;
 
 namespace {
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // A random clamped (or unclamped) curve: poles in [-10, 10]^D, knot steps in [0.1, 2],
 // interior multiplicities 1 .. degree, weights in [0.2, 5] when rational.
@@ -62,19 +60,6 @@ BSpline<D> random_curve(std::mt19937& rng, int degree, bool rational, bool clamp
   return BSpline<D>(degree, knots, poles, w);
 }
 
-template <int D>
-void check_same(const BSpline<D>& a, const BSpline<D>& b) {
-  BOOST_TEST(a.degree() == b.degree());
-  BOOST_TEST(a.is_periodic() == b.is_periodic());
-  BOOST_REQUIRE(a.knots().size() == b.knots().size());
-  for (std::size_t i = 0; i < a.knots().size(); ++i) BOOST_TEST(same_bits(a.knots()[i], b.knots()[i]));
-  BOOST_REQUIRE(a.poles().size() == b.poles().size());
-  for (std::size_t i = 0; i < a.poles().size(); ++i)
-    for (int j = 0; j < D; ++j) BOOST_TEST(same_bits(a.poles()[i][j], b.poles()[i][j]));
-  BOOST_REQUIRE(a.weights().size() == b.weights().size());
-  for (std::size_t i = 0; i < a.weights().size(); ++i) BOOST_TEST(same_bits(a.weights()[i], b.weights()[i]));
-}
-
 // castel's d[0..3] against OCCT's LocalD3 on the span `side` picks at t.
 void check_derivatives(const BSpline<3>& c, const Handle(Geom_BSplineCurve)& g, double t, Side side,
                        double size, double tolerance) {
@@ -109,14 +94,14 @@ BOOST_AUTO_TEST_CASE(round_trip_is_bit_for_bit) {
     for (int variant = 0; variant < 4; ++variant) {
       const bool rational = variant & 1, clamped = (variant & 2) == 0;
       const auto c3 = random_curve<3>(rng, degree, rational, clamped);
-      check_same(c3, occt::from_occt(occt::to_occt(c3)));
+      BOOST_TEST(test::bit_difference(c3, occt::from_occt(occt::to_occt(c3))) == "");
       const auto c2 = random_curve<2>(rng, degree, rational, clamped);
-      check_same(c2, occt::from_occt(occt::to_occt(c2)));
+      BOOST_TEST(test::bit_difference(c2, occt::from_occt(occt::to_occt(c2))) == "");
     }
   // All weights equal: a 3D curve stays rational (CheckRational off).
   const BSpline<3> equal(2, {0, 0, 0, 1, 1, 1}, {{{0, 0, 0}}, {{1, 1, 0}}, {{2, 0, 0}}}, {2, 2, 2});
   BOOST_TEST(occt::to_occt(equal)->IsRational());
-  check_same(equal, occt::from_occt(occt::to_occt(equal)));
+  BOOST_TEST(test::bit_difference(equal, occt::from_occt(occt::to_occt(equal))) == "");
 }
 
 // To 1e-12 of the curve's size up to degree 6. Above, OCCT's evaluation drifts from
@@ -201,6 +186,6 @@ BOOST_AUTO_TEST_CASE(periodic_curves_both_ways) {
       }
       const BSpline<3> back = occt::from_occt(g);
       BOOST_TEST(back.is_periodic());
-      check_same(c, back);  // integer knots: OCCT's wrapped knots are exact too
+      BOOST_TEST(test::bit_difference(c, back) == "");  // integer knots: OCCT's wrapped knots are exact too
     }
 }
