@@ -30,6 +30,7 @@
 #include "castel/document.hpp"
 #include "castel/occt/bspline_conversion.hpp"
 #include "castel/occt/file_writing.hpp"
+#include "castel/occt/model.hpp"
 #include "support.hpp"
 
 // Curve documents written as STEP, IGES and BREP and read back with OCCT's own readers:
@@ -128,8 +129,8 @@ BSpline<3> lifted(const Bezier<D>& c) {
 }
 
 // Random B-splines: poles in [-10, 10]^D, knot steps in [0.1, 2], interior multiplicities
-// 1 .. degree, weights in [0.2, 5]; clamped, unclamped or periodic (integer knots, so that
-// OCCT's one period unwraps to the same knots).
+// 1 .. degree, weights in [0.2, 5]; clamped, unclamped or periodic (knots that are not
+// integers: OCCT's periodic form would not rebuild them exactly; castel's files hold them).
 template <int D>
 BSplineSource<D> random_bspline(std::mt19937& rng, int degree, bool rational, int kind) {
   std::uniform_real_distribution<double> unit(-10, 10), step(0.1, 2), weight(0.2, 5);
@@ -138,8 +139,12 @@ BSplineSource<D> random_bspline(std::mt19937& rng, int degree, bool rational, in
   BSplineSource<D> s;
   s.degree = degree;
   if (kind == 2) {
+    // Knot steps that repeat with the period: u_j+1 = u_j + step_(j mod m), from u_0 = -1/3.
     const std::size_t m = p1 + static_cast<std::size_t>(extra(rng));
-    for (std::size_t j = 0; j < m + 2 * p1 - 1; ++j) s.knots.push_back(static_cast<double>(j) - degree);
+    std::vector<double> steps(m);
+    for (auto& d : steps) d = step(rng);
+    s.knots.push_back(-1.0 / 3);
+    for (std::size_t j = 0; j + 1 < m + 2 * p1 - 1; ++j) s.knots.push_back(s.knots.back() + steps[j % m]);
     s.poles.resize(m);
     for (auto& v : s.poles)
       for (int j = 0; j < D; ++j) v[j] = unit(rng);
@@ -251,7 +256,7 @@ bool same_shape_among(const BSpline<3>& c, const std::vector<BSpline<3>>& read) 
     if (r.degree() != c.degree() || !(r.domain().first == d.first && r.domain().last == d.last)) continue;
     bool near = true;
     for (int i = 0; i <= 32 && near; ++i) {
-      const double t = d.first + d.length() * i / 32;
+      const double t = i == 32 ? d.last : d.first + d.length() * i / 32;
       const auto a = c.evaluate(t), b = r.evaluate(t);
       for (int k = 0; k < 3; ++k) near = near && std::fabs(a[k] - b[k]) <= 1e-12 * (1 + std::fabs(a[k]));
     }
@@ -266,33 +271,36 @@ bool clamped(const BSpline<3>& c) {
   return !c.is_periodic() && u[0] == u[p] && u[u.size() - 1] == u[u.size() - 1 - p];
 }
 
+// Written, then read back two ways: by castel's reader, every curve bit for bit in every
+// format; by OCCT's own readers, the same shape everywhere, bit for bit except where OCCT
+// re-forms a curve (it clamps every IGES curve to its range, Segment in
+// IGESToBRep_BasicCurve::TransferBSplineCurve; castel writes a periodic curve in its unwrapped
+// form, which OCCT reads as the unclamped curve it is), and STEP and IGES files hold
+// castel's reals.
 template <int D>
 void check_round_trips(const DocumentOf<D>& doc, const std::string& stem) {
   const auto expected = expected_curves(doc);
   for (const std::string ext : {"brep", "stp", "igs"}) {
     const std::string path = temp_path(stem + "." + ext);
     occt::write_file(path, Document(doc));
+    std::vector<BSpline<3>> castel_read;
+    for (const auto& c : occt::read_model(path).curves) castel_read.push_back(c.curve);
+    BOOST_TEST(castel_read.size() == expected.size(), ext);
+    const auto by_castel = found(expected, castel_read);
     const TopoDS_Shape shape = ext == "brep" ? read_brep(path) : ext == "stp" ? read_step(path) : read_iges(path);
-    const auto read = edge_curves(shape);
-    BOOST_TEST(read.size() == expected.size(), ext);
-    const auto f = found(expected, read);
+    const auto occt_read = edge_curves(shape);
+    BOOST_TEST(occt_read.size() == expected.size(), ext);
+    const auto by_occt = found(expected, occt_read);
     const std::string text = file_text(path);
-    for (std::size_t i = 0; i < f.size(); ++i) {
+    for (std::size_t i = 0; i < expected.size(); ++i) {
       const auto& e = expected[i];
-      // What does not come back bit for bit, and why:
-      // - a periodic rational curve in IGES: OCCT's writer unperiodizes it
-      //   (Geom_BSplineCurve::SetNotPeriodic in GeomToIGES), which moves some poles by an
-      //   ulp: the same shape to 1e-12 (castel gives STEP the unwrapped form: exact);
-      // - an unclamped or periodic curve in IGES: the reader clamps every curve to its
-      //   parameter range (Segment in IGESToBRep_BasicCurve::TransferBSplineCurve): the same
-      //   shape, and the file holds castel's reals (poles and weights; knots when unclamped).
-      const bool periodic_rational = ext == "igs" && e.is_periodic() && e.is_rational();
-      if (periodic_rational || (ext == "igs" && !clamped(e)))
-        BOOST_TEST(same_shape_among(e, read), ext << ": " << doc.curves[i].name << " keeps its shape");
+      BOOST_TEST(by_castel[i], ext << ": " << doc.curves[i].name << " comes back bit for bit");
+      const bool re_formed = (ext == "igs" && !clamped(e)) || e.is_periodic();
+      if (re_formed)
+        BOOST_TEST(same_shape_among(e, occt_read), ext << ": " << doc.curves[i].name << " keeps its shape in OCCT");
       else
-        BOOST_TEST(f[i], ext << ": " << doc.curves[i].name << " comes back bit for bit");
-      if (ext == "igs" && !clamped(e) && !periodic_rational)
-        BOOST_TEST(all_reals_in(e, text), ext << ": " << doc.curves[i].name << "'s reals are in the file");
+        BOOST_TEST(by_occt[i], ext << ": " << doc.curves[i].name << " comes back bit for bit in OCCT");
+      if (ext != "brep") BOOST_TEST(all_reals_in(e, text), ext << ": " << doc.curves[i].name << "'s reals are in the file");
     }
   }
 }

@@ -112,11 +112,28 @@ BSpline<D> periodic_to_clamped(const BSpline<D>& c) {
   return detail::from_homogeneous(detail::clamped_piece(detail::to_homogeneous(c), dom.first, dom.last));
 }
 
+template <int D>
+std::optional<BSpline<D>> as_periodic(const BSpline<D>& c) {
+  const auto& P = c.poles();
+  const auto& w = c.weights();
+  const std::size_t p = static_cast<std::size_t>(c.degree()), n = P.size();
+  if (c.is_periodic() || n < 2 * p) return std::nullopt;
+  for (std::size_t i = 0; i < p; ++i)
+    if (!(P[n - p + i] == P[i]) || (!w.empty() && w[n - p + i] != w[i])) return std::nullopt;
+  try {
+    return BSpline<D>(c.degree(), c.knots(), P, w, true);
+  } catch (const Error&) {
+    return std::nullopt;  // the knots do not repeat: an unclamped curve that ends where it began
+  }
+}
+
 template BSpline<2> reverse(const BSpline<2>&);
 template BSpline<3> reverse(const BSpline<3>&);
 template BSpline<2> reparametrize(const BSpline<2>&, double, double);
 template BSpline<3> reparametrize(const BSpline<3>&, double, double);
 template BSpline<2> periodic_to_clamped(const BSpline<2>&);
 template BSpline<3> periodic_to_clamped(const BSpline<3>&);
+template std::optional<BSpline<2>> as_periodic(const BSpline<2>&);
+template std::optional<BSpline<3>> as_periodic(const BSpline<3>&);
 
 }  // namespace castel

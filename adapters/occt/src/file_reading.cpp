@@ -5,6 +5,7 @@
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESBasic_Name.hxx>
+#include <IGESGeom_BSplineCurve.hxx>
 #include <IGESData_BasicEditor.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESEntity.hxx>
@@ -43,6 +44,7 @@
 #include <vector>
 #include <optional>
 
+#include "castel/bspline_reparametrization.hpp"
 #include "castel/error.hpp"
 #include "length_units.hpp"
 #include "occt_static.hpp"
@@ -168,6 +170,46 @@ void collect_names(XSControl_Reader& reader, Name name_of, SegmentNames segment_
   }
 }
 
+// The curve an IGES B-spline entity holds, as written: its flat knots, poles and weights
+// (PROP3 says polynomial or rational), periodic when it is an unwrapped periodic curve
+// (as_periodic), else as it is, unclamped or not. None when the entity has a
+// transformation matrix or is not a valid castel curve.
+std::optional<BSpline<3>> written_bspline(const Handle(IGESGeom_BSplineCurve)& e) {
+  if (e.IsNull() || e->HasTransf()) return std::nullopt;
+  const int p = e->Degree(), n = e->NbPoles();
+  std::vector<double> knots, weights;
+  std::vector<Vec3> poles;
+  for (int i = -p; i <= n; ++i) knots.push_back(e->Knot(i));
+  for (int i = 0; i < n; ++i) {
+    const gp_Pnt q = e->Pole(i);
+    poles.push_back({{q.X(), q.Y(), q.Z()}});
+    if (!e->IsPolynomial(Standard_True)) weights.push_back(e->Weight(i));
+  }
+  try {
+    BSpline<3> c(p, knots, poles, weights, false);
+    if (auto periodic = as_periodic(c)) return periodic;
+    return c;
+  } catch (const Error&) {
+    return std::nullopt;  // OCCT's own reading stands
+  }
+}
+
+void collect_written_curves(XSControl_Reader& reader, ReadShape& out) {
+  const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
+  if (process.IsNull()) return;
+  for (Standard_Integer i = 1; i <= process->NbMapped(); ++i) {
+    const auto entity = Handle(IGESGeom_BSplineCurve)::DownCast(process->Mapped(i));
+    const Handle(Transfer_Binder) binder = process->MapItem(i);
+    if (entity.IsNull() || binder.IsNull() || !binder->HasResult()) continue;
+    const TopoDS_Shape s = TransferBRep::ShapeResult(binder);
+    if (s.IsNull() || s.ShapeType() != TopAbs_EDGE || out.written_curve.IsBound(s)) continue;
+    if (auto c = written_bspline(entity)) {
+      out.written_curve.Bind(s, static_cast<int>(out.written_curves.size()));
+      out.written_curves.push_back(std::move(*c));
+    }
+  }
+}
+
 void check_status(IFSelect_ReturnStatus status, const std::string& path, const char* format,
                   const std::vector<std::string>& messages) {
   if (status == IFSelect_RetDone) return;
@@ -248,6 +290,7 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
   }
   transfer(reader, path, progress, out);
   collect_names(reader, iges_name, no_segment_names, out);
+  collect_written_curves(reader, out);
 }
 
 std::string first_line(const std::string& text) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "castel/bspline.hpp"
 #include "castel/occt/model.hpp"
 
 namespace castel::occt::detail {
@@ -20,6 +21,10 @@ struct ReadShape {
   std::vector<std::string> warnings;
   // Edges and wires (orientation ignored) to the name the file gives them.
   NCollection_DataMap<TopoDS_Shape, std::string, TopTools_ShapeMapHasher> names;
+  // IGES: edges made from a B-spline entity (126) without a transformation, to the curve
+  // the entity holds, as written (OCCT's reader clamps unclamped and periodic ones).
+  NCollection_DataMap<TopoDS_Shape, int, TopTools_ShapeMapHasher> written_curve;
+  std::vector<BSpline<3>> written_curves;
 };
 
 /// Throws castel::Error naming the file when OCCT cannot read it or transfers no shape.

@@ -1,6 +1,8 @@
 // IGES: OCCT translates the shapes (IGESControl_Writer, an entity 126 per edge, a composite
 // curve 102 per free wire); castel sends the model itself through IGESData_IGESWriter with
-// exact reals, as IGESControl_Writer::Write does.
+// exact reals, as IGESControl_Writer::Write does. The 126 entities hold castel's knots,
+// poles and weights as they are (a periodic curve unwrapped), which castel's reader takes
+// (OCCT's reader clamps unclamped curves).
 #include <BRep_Builder.hxx>
 #include <IGESControl_Writer.hxx>
 #include <TopoDS_Compound.hxx>
@@ -48,18 +50,7 @@ std::vector<std::string> write_iges(const std::string& path, const DocumentShape
     out.flush();
     if (!out) throw Error(path + ": writing failed");
   });
-  std::vector<std::string> notes = top_level_shapes.notes;
-  for (std::size_t i = 0; i < s.curves.size(); ++i) {
-    const auto& c = s.curves[i];
-    const auto& u = c.knots();
-    const auto p = static_cast<std::size_t>(c.degree());
-    const bool clamped = !c.is_periodic() && u[0] == u[p] && u[u.size() - 1] == u[u.size() - 1 - p];
-    if (!clamped)
-      notes.push_back(s.labels[i] + " is " + (c.is_periodic() ? "periodic" : "unclamped") +
-                      ": OCCT's IGES reader clamps every curve to its domain, so it reads back as the same "
-                      "curve with other knots and poles (the file holds castel's)");
-  }
-  return notes;
+  return top_level_shapes.notes;
 }
 
 }  // namespace castel::occt::detail

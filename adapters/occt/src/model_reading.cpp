@@ -18,6 +18,7 @@
 #include <optional>
 #include <system_error>
 
+#include "castel/bspline_reparametrization.hpp"
 #include "castel/error.hpp"
 #include "castel/occt/edge_conversion.hpp"
 #include "file_reading.hpp"
@@ -56,6 +57,28 @@ std::optional<ModelCurve> convert_edge(const TopoDS_Edge& edge, std::size_t inde
     skipped.push_back({index, why});
     return std::nullopt;
   }
+}
+
+// An IGES B-spline as its file holds it, in place of OCCT's reading of it, where the two are
+// the same curve over the same domain (to 1e-9 of its size at 8 points a span): OCCT's
+// IGES reader clamps unclamped and periodic curves, so only the file's own numbers read back
+// what castel wrote.
+void take_written(const BSpline<3>& written, ModelCurve& m) {
+  const Domain a = written.domain(), b = m.curve.domain();
+  if (a.first != b.first || a.last != b.last || written.degree() != m.curve.degree()) return;
+  Vec3 lo = written.poles()[0], hi = lo;
+  for (const auto& p : written.poles())
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  const double size = std::max(norm(hi - lo), 1e-300);
+  std::vector<double> breaks{a.first};
+  for (const auto& [u, mult] : written.interior_knots()) breaks.push_back(u);
+  breaks.push_back(a.last);
+  for (std::size_t s = 0; s + 1 < breaks.size(); ++s)
+    for (int k = 0; k <= 8; ++k) {
+      const double t = k == 8 ? breaks[s + 1] : breaks[s] + (breaks[s + 1] - breaks[s]) * k / 8.0;
+      if (!(norm(written.evaluate(t) - m.curve.evaluate(t)) <= 1e-9 * size)) return;
+    }
+  m.curve = written;
 }
 
 }  // namespace
@@ -111,6 +134,8 @@ Model read_model(const std::string& path, const ReadOptions& options) {
       auto m = convert_edge(edge, static_cast<std::size_t>(i), free, options.tolerance, model.skipped);
       if (!m) continue;
       if (const std::string* name = read.names.Seek(edge)) m->name = *name;
+      if (const int* w = read.written_curve.Seek(edge)) take_written(read.written_curves[static_cast<std::size_t>(*w)], *m);
+      if (auto periodic = as_periodic(m->curve)) m->curve = std::move(*periodic);  // as STEP holds castel's
       curve_of[static_cast<std::size_t>(i)] = model.curves.size();
       model.curves.push_back(std::move(*m));
     }

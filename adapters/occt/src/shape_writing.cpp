@@ -79,7 +79,13 @@ void add_curves(const DocumentOf<D>& doc, DocumentShapes& out) {
       const auto& poles = out.curves.back().poles();
       if (std::all_of(poles.begin(), poles.end(), [&](const Vec3& p) { return norm(p - poles[0]) <= Precision::Confusion(); }))
         throw Error("all its poles are within 1e-7 of one point: a curve of zero length makes no edge");
-      out.occt_curves.push_back(to_occt(out.curves.back()));
+      // A periodic curve goes to OCCT unwrapped, as the unclamped curve it also is: OCCT's
+      // periodic form rebuilds the knots outside the period (k +- period, an ulp off for most
+      // values) and its STEP and IGES writers un-periodize through weighted poles; castel's
+      // reader makes the unwrapped form periodic again (as_periodic), bit for bit.
+      const BSpline<3>& c = out.curves.back();
+      out.occt_curves.push_back(
+          to_occt(c.is_periodic() ? BSpline<3>(c.degree(), c.knots(), c.poles(), c.weights(), false) : c));
     } catch (const Error& e) {
       throw Error(out.labels.back() + ": " + e.what());
     }

@@ -1,10 +1,7 @@
 // STEP: OCCT translates the shapes (STEPControl_Writer, GeometricCurveSet); castel names the
 // curves, adds each wire as a COMPOSITE_CURVE, and sends the model itself through
 // StepData_StepWriter with exact reals, as StepSelect_WorkLibrary::WriteFile does.
-#include <BRepBuilderAPI_MakeEdge.hxx>
-#include <BRep_Builder.hxx>
 #include <Interface_Static.hxx>
-#include <TopoDS_Compound.hxx>
 #include <STEPControl_Writer.hxx>
 #include <StepData_Protocol.hxx>
 #include <StepData_StepModel.hxx>
@@ -27,7 +24,6 @@
 #include <vector>
 
 #include "castel/error.hpp"
-#include "castel/occt/bspline_conversion.hpp"
 #include "exact_real_writing.hpp"
 #include "occt_guard.hpp"
 #include "shape_writing.hpp"
@@ -107,27 +103,6 @@ void add_composite_curves(const DocumentShapes& s, const Handle(StepData_StepMod
   set->SetElements(elements);
 }
 
-// The edges STEP gets, in order: each curve over its domain, a periodic one in its
-// unwrapped, non-periodic form (castel's own poles and flat knots, closed_curve .T.). OCCT's
-// writer would un-periodize a periodic Geom_BSplineCurve through weighted poles (an ulp
-// off), while its reader periodizes a closed curve exactly (Geom_BSplineCurve::SetPeriodic
-// keeps the first poles and the period's knots).
-TopoDS_Compound step_edges(const DocumentShapes& s) {
-  BRep_Builder builder;
-  TopoDS_Compound edges;
-  builder.MakeCompound(edges);
-  for (std::size_t i = 0; i < s.edges.size(); ++i) {
-    const auto& c = s.curves[i];
-    if (!c.is_periodic()) {
-      builder.Add(edges, s.edges[i]);
-      continue;
-    }
-    const BSpline<3> unwrapped(c.degree(), c.knots(), c.poles(), c.weights(), false);
-    builder.Add(edges, BRepBuilderAPI_MakeEdge(to_occt(unwrapped)).Edge());
-  }
-  return edges;
-}
-
 }  // namespace
 
 std::vector<std::string> write_step(const std::string& path, const DocumentShapes& s) {
@@ -141,7 +116,7 @@ std::vector<std::string> write_step(const std::string& path, const DocumentShape
     // The model read write.step.unit when the writer made it: both its units set here.
     writer.Model()->SetLocalLengthUnit(unit.millimetres);
     writer.Model()->SetWriteLengthUnit(unit.millimetres);
-    if (writer.Transfer(step_edges(s), STEPControl_GeometricCurveSet) != IFSelect_RetDone)
+    if (writer.Transfer(s.compound, STEPControl_GeometricCurveSet) != IFSelect_RetDone)
       throw Error(path + ": OCCT could not translate the curves to STEP");
     const Handle(StepData_StepModel) model = writer.Model();
     const Handle(StepData_Protocol) protocol = Handle(StepData_Protocol)::DownCast(writer.WS()->Protocol());
@@ -151,10 +126,11 @@ std::vector<std::string> write_step(const std::string& path, const DocumentShape
     for (std::size_t i = 0; i < s.edges.size(); ++i) {
       if (!s.names[i].empty()) curves[i]->SetName(new TCollection_HAsciiString(s.names[i].c_str()));
       // closed_curve is "for information only" (ISO 10303-42), but OCCT's reader makes a
-      // closed curve that says .T. periodic, dropping a pole (StepToGeom::MakeBSplineCurve):
-      // a non-periodic curve says .F. so that it reads back as written.
+      // closed curve that says .T. periodic, dropping a pole and rebuilding the knots outside
+      // the period (StepToGeom::MakeBSplineCurve): every curve says .F. so that it reads back
+      // as written, a periodic one in its unwrapped form, which castel's reader recognises.
       const auto basis = Handle(StepGeom_BSplineCurve)::DownCast(curves[i]->BasisCurve());
-      if (!basis.IsNull() && !s.curves[i].is_periodic()) basis->SetClosedCurve(StepData_LFalse);
+      if (!basis.IsNull()) basis->SetClosedCurve(StepData_LFalse);
     }
     add_composite_curves(s, model, protocol, set, curves, top);
 

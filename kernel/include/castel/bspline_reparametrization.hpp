@@ -4,6 +4,8 @@
 // knot insertion (A5.1).
 #pragma once
 
+#include <optional>
+
 #include "castel/bspline.hpp"
 
 namespace castel {
@@ -33,5 +35,13 @@ BSpline<D> reparametrize(const BSpline<D>& c, double first, double last);
 /// curve comes back unchanged.
 template <int D>
 BSpline<D> periodic_to_clamped(const BSpline<D>& c);
+
+/// The periodic curve whose unwrapped form c is, if it is one: c not periodic, with at least
+/// 2 degree poles, its last `degree` poles and weights equal to its first bit for bit, and
+/// its knot intervals repeating with the period (BSpline's own periodic check). Knots, poles
+/// and weights stay as they are, so it is the same curve; else nullopt. Files store periodic
+/// curves this way (STEP and IGES have no castel-style periodic form that reads back exactly).
+template <int D>
+std::optional<BSpline<D>> as_periodic(const BSpline<D>& c);
 
 }  // namespace castel
