@@ -695,3 +695,28 @@ BOOST_AUTO_TEST_CASE(periodic_curves_far_from_zero_stay_periodic) {
   const auto right = m.derivatives(first, 2, Extrapolation::error, Side::right);
   for (int j = 0; j <= 2; ++j) BOOST_TEST(distance(left[j], right[j]) <= 1e-6 * (1 + norm(left[j])));
 }
+
+// as_periodic: the unwrapped form of a periodic curve (how STEP and IGES files hold it) is
+// recognised and marked periodic with its data unchanged; curves that are not are left.
+BOOST_AUTO_TEST_CASE(an_unwrapped_periodic_curve_is_recognised) {
+  const std::vector<Vec2> distinct{{{0, 0}}, {{2, 1}}, {{3, 3}}, {{1, 4}}, {{-1, 2}}};
+  const auto periodic = periodic_bspline<2>(3, distinct, {1, 2, 0.5, 1, 3});
+  const BSpline<2> unwrapped(3, periodic.knots(), periodic.poles(), periodic.weights(), false);
+  const auto back = as_periodic(unwrapped);
+  BOOST_REQUIRE(back.has_value());
+  BOOST_TEST(back->is_periodic());
+  BOOST_TEST((back->knots() == periodic.knots()));
+  BOOST_TEST((back->poles() == periodic.poles()));
+  BOOST_TEST((back->weights() == periodic.weights()));
+  BOOST_TEST(!as_periodic(periodic).has_value());  // already periodic
+  // A clamped closed curve (first pole = last) and an unclamped one whose knot intervals do
+  // not repeat are not periodic curves.
+  const BSpline<2> closed(2, {0, 0, 0, 0.5, 1, 1, 1}, {{{0, 0}}, {{1, 1}}, {{2, 0}}, {{0, 0}}});
+  BOOST_TEST(!as_periodic(closed).has_value());
+  auto knots = periodic.knots();
+  knots.back() += 0.25;
+  BOOST_TEST(!as_periodic(BSpline<2>(3, knots, periodic.poles(), periodic.weights(), false)).has_value());
+  auto poles = periodic.poles();
+  poles.back()[0] = std::nextafter(poles.back()[0], 1e9);  // one ulp: not a repeat
+  BOOST_TEST(!as_periodic(BSpline<2>(3, periodic.knots(), poles, periodic.weights(), false)).has_value());
+}
