@@ -422,21 +422,11 @@ std::string exact_key(const BSpline<3>& c) {
   return k;
 }
 
-double largest_distance(const BSpline<3>& a, const BSpline<3>& b) {
-  double worst = 0;
-  for (int k = 0; k <= 32; ++k) {
-    const double t = a.domain().first + a.domain().length() * k / 32.0;
-    worst = std::max(worst, norm(a.evaluate(t) - b.evaluate(std::clamp(t, b.domain().first, b.domain().last))));
-  }
-  return worst;
-}
-
 }  // namespace
 
 // Every real file, read, written back in its own format and read again, gives the same
-// curves: bit for bit, except where OCCT's writers or readers re-form a curve (periodic
-// rational curves in STEP and IGES, unclamped and periodic ones in IGES), which come back
-// within 1e-12 of the size. Each curve is written once (the faces' wires share them).
+// curves bit for bit, each once (the faces' wires share them, so most of those wires are
+// left out of STEP and IGES, with a note each).
 BOOST_AUTO_TEST_CASE(real_files_written_back_keep_every_curve, *boost::unit_test::precondition(test::have_real_files())) {
   for (const auto& file : files_in(real_dir, false)) {
     if (file.extension() == ".brep") continue;
@@ -458,21 +448,11 @@ BOOST_AUTO_TEST_CASE(real_files_written_back_keep_every_curve, *boost::unit_test
         else
           written.erase(it);
       }
-      const double size = bounding_size(m);
-      std::size_t reformed = 0;
-      for (std::size_t i : unmatched) {
-        const auto& c = m.curves[i].curve;
-        const bool expected = c.is_periodic() || (file.extension() == ".igs" && c.knots().front() != c.knots()[static_cast<std::size_t>(c.degree())]);
-        BOOST_TEST(expected, "curve " << i << " (edge " << m.curves[i].edge << ") came back changed");
-        double best = 1e300;
-        for (auto it = written.begin(); it != written.end(); ++it)
-          if (back.curves[it->second].curve.degree() == c.degree())
-            best = std::min(best, largest_distance(c, back.curves[it->second].curve));
-        BOOST_TEST(best <= 1e-12 * size, "curve " << i);
-        ++reformed;
-      }
+      for (std::size_t i : unmatched)
+        BOOST_ERROR("curve " << i << " (edge " << m.curves[i].edge << ") came back changed");
+      const std::size_t reformed = unmatched.size();
       BOOST_TEST_MESSAGE(file.filename().string() << ": " << m.curves.size() << " curves written back, "
-                         << m.curves.size() - reformed << " bit for bit, " << reformed << " re-formed by OCCT; "
+                         << m.curves.size() - reformed << " bit for bit, " << reformed << " changed; "
                          << back.wires.size() << " of " << m.wires.size() << " wires kept (" << notes.size()
                          << " share a curve with an earlier one)");
     }
