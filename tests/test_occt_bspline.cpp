@@ -14,6 +14,7 @@
 #include "castel/bspline_families.hpp"
 #include "castel/de_boor.hpp"
 #include "castel/occt/bspline_conversion.hpp"
+#include "castel/occt/occt_evaluation.hpp"
 #include "support.hpp"
 #include "support_occt.hpp"
 
@@ -188,4 +189,22 @@ BOOST_AUTO_TEST_CASE(periodic_curves_both_ways) {
       BOOST_TEST(back.is_periodic());
       BOOST_TEST(test::bit_difference(c, back) == "");  // integer knots: OCCT's wrapped knots are exact too
     }
+}
+
+// OcctEvaluator, the peer castel verify measures against: OCCT's values on the span castel's
+// Side picks, so that one-sided limits at a C0 knot compare like with like.
+BOOST_AUTO_TEST_CASE(occt_evaluator_takes_the_side_at_a_knot) {
+  // A cubic with a corner at 0.5 (knot of multiplicity 3).
+  const BSpline<3> c(3, {0, 0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1, 1},
+                     {{{0, 0, 0}}, {{1, 2, 0}}, {{2, 2, 1}}, {{3, 0, 0}}, {{4, 3, 0}}, {{5, 1, 2}}, {{6, 0, 0}}});
+  const occt::OcctEvaluator<3> peer(c);
+  for (const Side side : {Side::left, Side::right}) {
+    const auto d = c.derivatives(0.5, 3, Extrapolation::error, side);
+    const auto o = peer.derivatives(0.5, 3, side);
+    for (std::size_t k = 0; k < 4; ++k) BOOST_TEST(norm(d[k] - o[k]) <= 1e-12 * (1 + norm(d[k])), "k " << k);
+  }
+  BOOST_TEST(norm(peer.derivatives(0.5, 1, Side::left)[1] - peer.derivatives(0.5, 1, Side::right)[1]) > 1.0);
+  const occt::OcctEvaluator<2> bezier(Bezier<2>({{{0, 0}}, {{1, 2}}, {{3, 3}}, {{4, 0}}}));
+  BOOST_TEST(norm(bezier.derivatives(1.0 / 3, 0)[0] - Vec2{{34.0 / 27, 14.0 / 9}}) <= 1e-15);  // occt-cgal.md §2.2
+  BOOST_TEST(error_message([&] { (void)peer.derivatives(0.5, 4); }) == "OCCT's evaluation: derivative order k = 4 must be 0 to 3");
 }
