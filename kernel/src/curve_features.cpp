@@ -1,0 +1,292 @@
+#include "castel/curve_features.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "castel/bspline_decomposition.hpp"
+#include "castel/error.hpp"
+#include "castel/format.hpp"
+#include "castel/validation.hpp"
+
+namespace castel {
+
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// A polynomial in Bernstein form with, for each coefficient, the sum of the magnitudes of
+// the terms it was computed from: its rounding error is a small multiple of eps times that.
+struct Bernstein {
+  std::vector<double> c;
+  std::vector<double> mag;
+  int degree() const { return static_cast<int>(c.size()) - 1; }
+};
+
+// (f g)_k = sum_{i+j=k} C(m,i) C(n,j) / C(m+n,k) f_i g_j (Farouki and Rajan 1988, eq. 7).
+Bernstein product(const Bernstein& f, const Bernstein& g) {
+  const int m = f.degree(), n = g.degree();
+  Bernstein r{std::vector<double>(static_cast<std::size_t>(m + n + 1), 0.0),
+              std::vector<double>(static_cast<std::size_t>(m + n + 1), 0.0)};
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const auto k = static_cast<std::size_t>(i + j);
+      const double w = binomial(m, i) * binomial(n, j) / binomial(m + n, i + j);
+      r.c[k] += w * f.c[static_cast<std::size_t>(i)] * g.c[static_cast<std::size_t>(j)];
+      r.mag[k] += w * f.mag[static_cast<std::size_t>(i)] * g.mag[static_cast<std::size_t>(j)];
+    }
+  return r;
+}
+
+// a + s b, of the same degree.
+Bernstein combine(const Bernstein& a, double s, const Bernstein& b) {
+  Bernstein r = a;
+  for (std::size_t k = 0; k < r.c.size(); ++k) {
+    r.c[k] += s * b.c[k];
+    r.mag[k] += std::fabs(s) * b.mag[k];
+  }
+  return r;
+}
+
+// d/dt: m (f_{i+1} - f_i), degree m - 1 (m >= 1).
+Bernstein derivative(const Bernstein& f) {
+  const int m = f.degree();
+  Bernstein r;
+  for (std::size_t i = 0; i + 1 < f.c.size(); ++i) {
+    r.c.push_back(m * (f.c[i + 1] - f.c[i]));
+    r.mag.push_back(m * (f.mag[i + 1] + f.mag[i]));
+  }
+  return r;
+}
+
+// x' and y' of a polynomial Bézier curve, scaled by a power of two (exact, and positive, so
+// no sign changes) to avoid overflow in the products. Empty when the curve is one point.
+std::pair<Bernstein, Bernstein> hodograph_coordinates(const Bezier<2>& curve) {
+  const auto& P = curve.poles();
+  double big = 0;
+  for (const auto& p : P) big = std::fmax(big, max_abs(p));
+  const int e1 = std::ilogb(big);
+  std::vector<Vec2> d;
+  double dbig = 0;
+  for (std::size_t i = 0; i + 1 < P.size(); ++i) {
+    Vec2 q;
+    for (std::size_t j = 0; j < 2; ++j)
+      q[j] = std::ldexp(P[i + 1][j], -e1) - std::ldexp(P[i][j], -e1);
+    d.push_back(q);
+    dbig = std::fmax(dbig, max_abs(q));
+  }
+  if (!(dbig > 0)) return {};
+  const int e2 = std::ilogb(dbig);
+  Bernstein x, y;
+  for (const auto& q : d) {
+    x.c.push_back(std::ldexp(q[0], -e2));
+    y.c.push_back(std::ldexp(q[1], -e2));
+  }
+  x.mag = x.c;
+  y.mag = y.c;
+  for (auto& v : x.mag) v = std::fabs(v);
+  for (auto& v : y.mag) v = std::fabs(v);
+  return {x, y};
+}
+
+// Coefficients below their rounding bound become 0; true when all of them do.
+bool snap_to_zero(Bernstein& f) {
+  const double k = 8.0 * (f.degree() + 8) * eps;
+  bool all_zero = true;
+  for (std::size_t i = 0; i < f.c.size(); ++i) {
+    if (std::fabs(f.c[i]) <= k * f.mag[i]) f.c[i] = 0.0;
+    if (f.c[i] != 0.0) all_zero = false;
+  }
+  return all_zero;
+}
+
+// x'y'' - y'x'', degree 2p - 3 (p >= 2). Empty for a point.
+Bernstein signed_area_polynomial(const Bezier<2>& curve) {
+  const auto [x1, y1] = hodograph_coordinates(curve);
+  if (x1.c.empty()) return {};
+  const Bernstein x2 = derivative(x1), y2 = derivative(y1);
+  return combine(product(x1, y2), -1.0, product(y1, x2));
+}
+
+// (x'y''' - y'x''')(x'^2 + y'^2) - 3 (x'y'' - y'x'')(x'x'' + y'y''), degree 4p - 6 (p >= 2).
+// x'y''' - y'x''' is the derivative of x'y'' - y'x''.
+Bernstein curvature_derivative_numerator(const Bezier<2>& curve) {
+  const auto [x1, y1] = hodograph_coordinates(curve);
+  if (x1.c.empty()) return {};
+  const Bernstein x2 = derivative(x1), y2 = derivative(y1);
+  const Bernstein area = combine(product(x1, y2), -1.0, product(y1, x2));
+  const Bernstein speed2 = combine(product(x1, x1), 1.0, product(y1, y1));
+  const Bernstein tangential = combine(product(x1, x2), 1.0, product(y1, y2));
+  return combine(product(derivative(area), speed2), -3.0, product(area, tangential));
+}
+
+int sign(double v) { return (v > 0) - (v < 0); }
+
+int first_sign(const std::vector<double>& b) {
+  for (double v : b)
+    if (v != 0) return sign(v);
+  return 0;
+}
+
+int last_sign(const std::vector<double>& b) {
+  for (auto it = b.rbegin(); it != b.rend(); ++it)
+    if (*it != 0) return sign(*it);
+  return 0;
+}
+
+int sign_variations(const std::vector<double>& b) {
+  int count = 0, previous = 0;
+  for (double v : b) {
+    const int s = sign(v);
+    if (s == 0) continue;
+    if (previous != 0 && s != previous) ++count;
+    previous = s;
+  }
+  return count;
+}
+
+// de Casteljau at the local ratio r: the two halves' coefficients.
+std::pair<std::vector<double>, std::vector<double>> subdivide(std::vector<double> q, double r) {
+  const std::size_t n = q.size() - 1;
+  std::vector<double> left(n + 1), right(n + 1);
+  left[0] = q[0];
+  right[n] = q[n];
+  for (std::size_t level = 1; level <= n; ++level) {
+    for (std::size_t i = 0; i + level <= n; ++i) q[i] = (1 - r) * q[i] + r * q[i + 1];
+    left[level] = q[0];
+    right[n - level] = q[n - level];
+  }
+  return {left, right};
+}
+
+double value_at(std::vector<double> q, double r) {
+  for (std::size_t level = 1; level < q.size(); ++level)
+    for (std::size_t i = 0; i + level < q.size(); ++i) q[i] = (1 - r) * q[i] + r * q[i + 1];
+  return q[0];
+}
+
+// The one sign change in (a, c) (one sign variation of b): bisection until the bracket is
+// at most tol wide, or cannot shrink in doubles.
+double bisect(const std::vector<double>& b, double a, double c, double tol) {
+  const int sa = first_sign(b);
+  double lo = a, hi = c;
+  while (hi - lo > tol) {
+    const double mid = lo + 0.5 * (hi - lo);
+    if (!(mid > lo && mid < hi)) break;
+    const int s = sign(value_at(b, (mid - a) / (c - a)));
+    if (s == 0) return mid;
+    (s == sa ? lo : hi) = mid;
+  }
+  return lo + 0.5 * (hi - lo);
+}
+
+// Appends the parameters in (a, c) where the polynomial with coefficients b over [a, c]
+// changes sign, in increasing order.
+void isolate(const std::vector<double>& b, double a, double c, double tol,
+             std::vector<double>& roots) {
+  const int v = sign_variations(b);
+  if (v == 0) return;
+  if (v == 1) {
+    roots.push_back(bisect(b, a, c, tol));
+    return;
+  }
+  const double m = a + 0.5 * (c - a);
+  if (c - a <= tol || !(m > a && m < c)) {
+    // A cluster narrower than tol: it changes the sign iff its ends differ.
+    if (first_sign(b) != last_sign(b)) roots.push_back(m);
+    return;
+  }
+  const auto [left, right] = subdivide(b, 0.5);
+  isolate(left, a, m, tol, roots);
+  if (left.back() == 0.0 && last_sign(left) != 0 && last_sign(left) != first_sign(right))
+    roots.push_back(m);  // an exact root on the split
+  isolate(right, m, c, tol, roots);
+}
+
+// The sign changes of f over [first, last] and its signs just inside both ends (0 when f is
+// identically 0 to rounding).
+struct SignChanges {
+  std::vector<double> roots;
+  int start_sign = 0, end_sign = 0;
+};
+
+SignChanges sign_changes(Bernstein f, double first, double last, double tol) {
+  SignChanges s;
+  if (f.c.empty() || snap_to_zero(f)) return s;
+  isolate(f.c, first, last, tol, s.roots);
+  s.start_sign = first_sign(f.c);
+  s.end_sign = last_sign(f.c);
+  return s;
+}
+
+double checked_tolerance(double tolerance, const Domain& d) {
+  if (tolerance == -1) return 1e-14 * d.length();
+  check_finite(tolerance, "tolerance");
+  if (!(tolerance > 0))
+    throw Error("tolerance = " + fmt_number(tolerance) +
+                " must be > 0 (or -1 for 1e-14 of the domain length)");
+  return tolerance;
+}
+
+template <class Polynomial>
+std::vector<double> bezier_features(const Bezier<2>& curve, double tolerance, const char* what,
+                                    Polynomial polynomial) {
+  if (curve.is_rational())
+    throw Error(std::string(what) + ": rational curves are not supported yet");
+  const double tol = checked_tolerance(tolerance, curve.domain());
+  if (curve.degree() < 2) return {};
+  return sign_changes(polynomial(curve), 0.0, 1.0, tol).roots;
+}
+
+template <class Polynomial>
+std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, const char* what,
+                                     Polynomial polynomial) {
+  if (curve.is_rational())
+    throw Error(std::string(what) + ": rational curves are not supported yet");
+  const Domain dom = curve.domain();
+  const double tol = checked_tolerance(tolerance, dom);
+  if (curve.degree() < 2) return {};
+  std::vector<double> result;
+  int carried = 0, first_carried = 0;  // the sign before the current piece; the first one
+  double carried_at = dom.first;       // where the last curved piece ended
+  for (const auto& piece : decompose_to_bezier(curve)) {
+    const SignChanges s = sign_changes(polynomial(piece.curve), piece.first, piece.last, tol);
+    if (s.start_sign == 0) continue;  // straight (or constant curvature): no sign
+    if (carried != 0 && s.start_sign != carried) result.push_back(carried_at);
+    if (first_carried == 0) first_carried = s.start_sign;
+    result.insert(result.end(), s.roots.begin(), s.roots.end());
+    carried = s.end_sign;
+    carried_at = piece.last;
+  }
+  if (curve.is_periodic() && carried != 0 && carried != first_carried) {
+    if (carried_at == dom.last)
+      result.insert(result.begin(), dom.first);
+    else
+      result.push_back(carried_at);
+  }
+  return result;
+}
+
+}  // namespace
+
+std::vector<double> inflections(const Bezier<2>& curve, double tolerance) {
+  return bezier_features(curve, tolerance, "inflections", signed_area_polynomial);
+}
+
+std::vector<double> inflections(const BSpline<2>& curve, double tolerance) {
+  return bspline_features(curve, tolerance, "inflections", signed_area_polynomial);
+}
+
+std::vector<double> curvature_extrema(const Bezier<2>& curve, double tolerance) {
+  return bezier_features(curve, tolerance, "curvature_extrema",
+                         curvature_derivative_numerator);
+}
+
+std::vector<double> curvature_extrema(const BSpline<2>& curve, double tolerance) {
+  return bspline_features(curve, tolerance, "curvature_extrema",
+                          curvature_derivative_numerator);
+}
+
+}  // namespace castel
