@@ -230,6 +230,28 @@ BOOST_AUTO_TEST_CASE(bspline_inflection_at_and_near_a_knot) {
   }
 }
 
+// A periodic C1 quadratic B-spline over a non-convex polygon Q: the piece over [k, k + 1]
+// turns as the polygon does at Q[k + 1], so with the one reflex vertex at Q[1] the sign
+// changes at the knots 0 (the seam) and 1; with the polygon rotated to put the reflex vertex
+// at Q[0], at 3 and at the seam 4, which is reported as the domain's first parameter 0.
+BOOST_AUTO_TEST_CASE(periodic_bspline_seam) {
+  const std::vector<Vec2> q{{{-1, -1}}, {{0.2, 0.6}}, {{1, 1}}, {{-1, 1}}};
+  const std::vector<double> knots{-2, -1, 0, 1, 2, 3, 4, 5, 6};
+  for (int shift : {0, 1}) {
+    std::vector<Vec2> poles;
+    for (int i = 0; i < 6; ++i) poles.push_back(q[static_cast<std::size_t>((i + shift) % 4)]);
+    const BSpline<2> c(2, knots, poles, {}, true);
+    const auto r = inflections(c);
+    BOOST_TEST_REQUIRE(r.size() == 2u);
+    BOOST_TEST(r[0] == 0.0);
+    BOOST_TEST(r[1] == (shift == 0 ? 1.0 : 3.0));
+  }
+  // Degree 1: straight pieces, no inflection (the corners carry no sign).
+  const BSpline<2> polyline(1, {0, 0, 1, 2, 2}, {q[0], q[1], q[2]});
+  BOOST_TEST(inflections(polyline).empty());
+  BOOST_TEST(curvature_extrema(polyline).empty());
+}
+
 // Random cubics and random curves up to degree 15 (fixed seed): each reported root is a sign
 // change of the polynomial evaluated from the curve's derivatives, and a dense sample finds
 // no sign change that was not reported. "Noise" is the rounding level of the samples.
@@ -300,4 +322,22 @@ BOOST_AUTO_TEST_CASE(tolerance_honoured) {
   const auto coarse = inflections(wide, 0.5);
   BOOST_TEST_REQUIRE(coarse.size() == 1u);
   BOOST_TEST(std::fabs(coarse[0] - 10.0 / 3) <= 0.5);
+
+  // Roots closer than the tolerance count by parity: (t, y) with y'' = (t - r1)(t - r2)
+  // [(t - r3)], the r 1e-4 apart inside one dyadic interval of width 2^-10 < 1e-3.
+  const double r1 = 0.3001, r2 = 0.3002, r3 = 0.3003;
+  const auto two = power_to_bezier({0, 1}, {0, 0, r1 * r2 / 2, -(r1 + r2) / 6, 1.0 / 12}, 4, 0, 1);
+  BOOST_TEST(inflections(two, 1e-3).empty());
+  const auto apart = inflections(two);
+  BOOST_TEST_REQUIRE(apart.size() == 2u);
+  // y'' has slope 1e-4 at its roots and coefficients rounded to 1e-16: they move by ~1e-12.
+  BOOST_TEST(std::fabs(apart[0] - r1) <= 1e-10);
+  BOOST_TEST(std::fabs(apart[1] - r2) <= 1e-10);
+  const double e1 = r1 + r2 + r3, e2 = r1 * r2 + r1 * r3 + r2 * r3, e3 = r1 * r2 * r3;
+  const auto three =
+      power_to_bezier({0, 1}, {0, 0, -e3 / 2, e2 / 6, -e1 / 12, 1.0 / 20}, 5, 0, 1);
+  const auto merged = inflections(three, 1e-3);
+  BOOST_TEST_REQUIRE(merged.size() == 1u);
+  BOOST_TEST(std::fabs(merged[0] - r2) <= 1e-3);
+  BOOST_TEST(inflections(three).size() == 3u);
 }
