@@ -52,29 +52,32 @@ double signed_area(const C& c, double t, Side side = Side::right) {
   return cross(d[1], d[2]);
 }
 
-double curvature_numerator(const Bezier<2>& c, double t) {
-  const auto d = c.derivatives(t, 3);
+template <class C>
+double curvature_numerator(const C& c, double t) {
+  const auto d = c.derivatives(t, 3, Extrapolation::error);
   return cross(d[1], d[3]) * dot(d[1], d[1]) - 3 * cross(d[1], d[2]) * dot(d[1], d[2]);
 }
 
-// Checks the roots of f on [0, 1] reported by `roots`: increasing, inside; f has opposite
-// signs just outside each (at delta, or half-way to a neighbour); and no sign change of a
-// dense sample, where |f| is above `noise`, lies between two roots' brackets unreported.
+// Checks the roots of f on [a, b] reported by `roots`: increasing, inside; f has opposite
+// signs just outside each (at 1e-6 of the range, or half-way to a neighbour) where |f| is
+// above `noise`; and every sign change between two samples of a dense sample, both above
+// `noise`, has a reported root between them.
 template <class F>
-void check_sign_changes(F f, const std::vector<double>& roots, double noise) {
+void check_sign_changes(F f, const std::vector<double>& roots, double noise, double a = 0,
+                        double b = 1) {
   for (std::size_t i = 0; i < roots.size(); ++i) {
-    BOOST_TEST_REQUIRE((roots[i] > 0.0 && roots[i] < 1.0));
+    BOOST_TEST_REQUIRE((roots[i] > a && roots[i] < b));
     if (i > 0) BOOST_TEST_REQUIRE(roots[i] > roots[i - 1]);
-    const double lo = i > 0 ? roots[i - 1] : 0.0, hi = i + 1 < roots.size() ? roots[i + 1] : 1.0;
-    const double delta = std::min({1e-6, (roots[i] - lo) / 2, (hi - roots[i]) / 2});
+    const double lo = i > 0 ? roots[i - 1] : a, hi = i + 1 < roots.size() ? roots[i + 1] : b;
+    const double delta = std::min({1e-6 * (b - a), (roots[i] - lo) / 2, (hi - roots[i]) / 2});
     const double before = f(roots[i] - delta), after = f(roots[i] + delta);
     if (std::fabs(before) > noise && std::fabs(after) > noise)
       BOOST_TEST((before > 0) != (after > 0), "no sign change at " << roots[i]);
   }
   const int samples = 4000;
-  double previous = f(0.0);
+  double previous = f(a);
   for (int k = 1; k <= samples; ++k) {
-    const double t0 = (k - 1.0) / samples, t1 = static_cast<double>(k) / samples;
+    const double t0 = a + (b - a) * (k - 1.0) / samples, t1 = a + (b - a) * k / samples;
     const double v = f(t1);
     if (std::fabs(previous) > noise && std::fabs(v) > noise && (previous > 0) != (v > 0)) {
       const bool found = std::any_of(roots.begin(), roots.end(),
@@ -203,6 +206,11 @@ BOOST_AUTO_TEST_CASE(bspline_inflection_at_and_near_a_knot) {
     BOOST_TEST_REQUIRE(r.size() == 1u);
     BOOST_TEST(std::fabs(r[0] - d) <= 2e-14);
   }
+  // The parabola (t, t^2) with a knot at its vertex: the curvature extremum is the knot.
+  const auto vertex = insert_knot(to_bspline(power_to_bezier({0, 1}, {0, 0, 1}, 2, -1, 1), -1, 1), 0.0);
+  r = curvature_extrema(vertex);
+  BOOST_TEST_REQUIRE(r.size() == 1u);
+  BOOST_TEST(std::fabs(r[0]) <= 2e-14);
   // A C1 quadratic B-spline whose pieces turn right then left: x'y'' - y'x'' is -1 on the
   // first piece and +1 on the second (its poles (0,0) (1,1) (1.5,0.5) and (1.5,0.5) (2,0)
   // (3,1) after decomposition): it changes sign at the knot without a root.
@@ -274,9 +282,46 @@ BOOST_AUTO_TEST_CASE(random_curves_against_sampling) {
                          1e-11 * d1 * d1 * d1 * d2 * degree);
     }
   }
+  BOOST_TEST_MESSAGE(inflection_count << " inflections, " << extremum_count << " extrema");
   // The test sees real roots (a cubic has up to 2 inflections, degree 15 up to 27).
   BOOST_TEST(inflection_count > 100);
   BOOST_TEST(extremum_count > 200);
+}
+
+// Random cubic B-splines over random knots, some double (C1 joints, where x'y'' - y'x''
+// jumps): the same checks on the B-spline's own derivatives, knots included.
+BOOST_AUTO_TEST_CASE(random_bsplines_against_sampling) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int count = 0, at_knots = 0, extremum_count = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<double> knots(4, 0.0);
+    for (int k = 0; k < 5; ++k) {
+      const double u = 1 + k + 0.8 * unit(rng);
+      knots.push_back(u);
+      if (unit(rng) < 0.4) knots.push_back(u);
+    }
+    knots.insert(knots.end(), 4, 7.0);
+    const auto bez = castel::test::random_scaled_bezier<2>(rng, static_cast<int>(knots.size()) - 5, false);
+    const BSpline<2> c(3, knots, bez.poles());
+    double size = 0;
+    for (const auto& p : c.poles()) size = std::max(size, max_abs(p - c.poles()[0]));
+    const auto roots = inflections(c);
+    count += static_cast<int>(roots.size());
+    for (double r : roots) at_knots += std::count(knots.begin(), knots.end(), r) > 0;
+    // Knot spans are >= 0.2 long: derivatives up to 3 (2 / 0.2) and 9 (2 / 0.2)^2 times the size.
+    check_sign_changes([&](double t) { return signed_area(c, t); }, roots,
+                       1e-12 * 30 * 900 * size * size, 0, 7);
+    const auto extrema = curvature_extrema(c);
+    extremum_count += static_cast<int>(extrema.size());
+    check_sign_changes([&](double t) { return curvature_numerator(c, t); }, extrema,
+                       1e-11 * 30 * 30 * 30 * 900 * std::pow(size, 4), 0, 7);
+  }
+  BOOST_TEST_MESSAGE(extremum_count << " curvature extrema");
+  BOOST_TEST(extremum_count > 200);
+  BOOST_TEST_MESSAGE(count << " inflections, " << at_knots << " on knots");
+  BOOST_TEST(count > 100);
+  BOOST_TEST(at_knots > 10);  // sign changes at C1 joints without a root
 }
 
 // High degree representations of low-degree curves: the cubic with its inflection at 1/3
