@@ -149,6 +149,9 @@ BOOST_AUTO_TEST_CASE(degenerate_curves) {
   const Bezier<2> point(std::vector<Vec2>(4, Vec2{{1.5, -2}}));
   BOOST_TEST(inflections(point).empty());
   BOOST_TEST(curvature_extrema(point).empty());
+  const Bezier<2> origin(std::vector<Vec2>(6, Vec2{{0, 0}}));
+  BOOST_TEST(inflections(origin).empty());
+  BOOST_TEST(curvature_extrema(origin).empty());
   const Bezier<2> segment({Vec2{{0, 0}}, Vec2{{1, 1}}});
   BOOST_TEST(inflections(segment).empty());
   BOOST_TEST(curvature_extrema(segment).empty());

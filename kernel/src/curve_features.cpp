@@ -1,6 +1,5 @@
 #include "castel/curve_features.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -61,12 +60,14 @@ Bernstein derivative(const Bernstein& f) {
   return r;
 }
 
-// x' and y' of a polynomial Bézier curve, scaled by a power of two (exact, and positive, so
-// no sign changes) to avoid overflow in the products. Empty when the curve is one point.
+// x' and y' of a polynomial Bézier curve divided by its degree and by a power of two: a
+// positive factor, which changes no sign, chosen so that the products neither overflow nor
+// underflow; the powers of two are exact. Empty when the curve is one point.
 std::pair<Bernstein, Bernstein> hodograph_coordinates(const Bezier<2>& curve) {
   const auto& P = curve.poles();
   double big = 0;
   for (const auto& p : P) big = std::fmax(big, max_abs(p));
+  if (!(big > 0)) return {};
   const int e1 = std::ilogb(big);
   std::vector<Vec2> d;
   double dbig = 0;
