@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -9,13 +10,16 @@
 #include "castel/bezier_degree.hpp"
 #include "castel/bspline.hpp"
 #include "castel/bspline_decomposition.hpp"
+#include "castel/conics.hpp"
 #include "castel/curve_features.hpp"
 #include "castel/error.hpp"
 #include "castel/knot_insertion.hpp"
+#include "castel/nurbs_conics.hpp"
 #include "support.hpp"
 
 using namespace castel;
 using castel::test::error_message;
+using std::numbers::pi;
 
 namespace {
 
@@ -177,14 +181,6 @@ BOOST_AUTO_TEST_CASE(degenerate_curves) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_input) {
-  const Bezier<2> rational({Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, 0}}}, {1, 2, 1});
-  BOOST_TEST(error_message([&] { inflections(rational); }) ==
-             "inflections: rational curves are not supported yet");
-  BOOST_TEST(error_message([&] { curvature_extrema(rational); }) ==
-             "curvature_extrema: rational curves are not supported yet");
-  const BSpline<2> nurbs(2, {0, 0, 0, 1, 1, 1}, rational.poles(), {1, 2, 1});
-  BOOST_TEST(error_message([&] { inflections(nurbs); }) ==
-             "inflections: rational curves are not supported yet");
   const auto b = power_to_bezier({0, 1}, {0, 0, -1, 1}, 3, 0, 1);
   BOOST_TEST(error_message([&] { inflections(b, 0.0); }) ==
              "tolerance = 0 must be > 0 (or -1 for 1e-14 of the domain length)");
@@ -261,6 +257,71 @@ BOOST_AUTO_TEST_CASE(periodic_bspline_seam) {
   const BSpline<2> polyline(1, {0, 0, 1, 2, 2}, {q[0], q[1], q[2]});
   BOOST_TEST(inflections(polyline).empty());
   BOOST_TEST(curvature_extrema(polyline).empty());
+}
+
+// Rational curves. Weights rho^i reparametrise a Bézier curve by s = rho u / (1 - u + rho u)
+// (B_i(s) = rho^i B_i(u) / (1 - u + rho u)^n): (t, t^3 - t^2) has its inflection at s = 1/3,
+// so at u = 1 / (2 rho + 1). A circle has constant curvature: no inflection, no extremum.
+// The ellipse (3 cos phi, sin phi) has its curvature extrema at its vertices.
+BOOST_AUTO_TEST_CASE(rational_curves) {
+  const auto cubic = power_to_bezier({0, 1}, {0, 0, -1, 1}, 3, 0, 1);
+  for (double rho : {2.0, 0.25, 3.0}) {
+    const Bezier<2> c(cubic.poles(), {1, rho, rho * rho, rho * rho * rho});
+    const auto r = inflections(c);
+    BOOST_TEST_REQUIRE(r.size() == 1u);
+    BOOST_TEST(std::fabs(r[0] - 1 / (2 * rho + 1)) <= 1e-14);
+    const auto all_two = inflections(Bezier<2>(cubic.poles(), {2, 2, 2, 2}));
+    BOOST_TEST_REQUIRE(all_two.size() == 1u);
+    BOOST_TEST(std::fabs(all_two[0] - 1.0 / 3) <= 1e-14);
+  }
+  for (double sweep : {0.5, 2.0, 3.0, -3.0}) {
+    const auto arc = circular_arc({{1e3, -2e3}}, 0.75, 0.3, sweep);
+    BOOST_TEST(inflections(arc).empty());
+    BOOST_TEST(curvature_extrema(arc).empty());
+    for (int times : {1, 4, 10}) {  // the same arc, the bracket of degree up to 90
+      BOOST_TEST(inflections(elevate_degree(arc, times)).empty());
+      BOOST_TEST(curvature_extrema(elevate_degree(arc, times)).empty());
+    }
+  }
+  const auto circle = nurbs_circle({{5, 5}}, 2.0);
+  BOOST_TEST(inflections(circle).empty());
+  BOOST_TEST(curvature_extrema(circle).empty());
+  // The arc phi in [-1, 1] is symmetric about its middle, the vertex (3, 0): u = 1/2.
+  const auto arc = ellipse_arc<2>({{0, 0}}, {{3, 0}}, {{0, 1}}, -1.0, 2.0);
+  auto r = curvature_extrema(arc);
+  BOOST_TEST_REQUIRE(r.size() == 1u);
+  BOOST_TEST(std::fabs(r[0] - 0.5) <= 1e-14);
+  BOOST_TEST(inflections(arc).empty());
+  // The full ellipse from phi = 0 in four quarter pieces: the other three vertices are its
+  // interior knots (the one at phi = 0 is the domain's end).
+  const auto ellipse = nurbs_ellipse_arc<2>({{0, 0}}, {{3, 0}}, {{0, 1}}, 0.0, 2 * pi);
+  r = curvature_extrema(ellipse);
+  const auto knots = ellipse.interior_knots();
+  BOOST_TEST_REQUIRE(knots.size() == 3u);
+  BOOST_TEST_REQUIRE(r.size() == 3u);
+  for (std::size_t i = 0; i < 3; ++i) BOOST_TEST(std::fabs(r[i] - knots[i].first) <= 1e-14);
+  // Random rational curves against the curve's own rational derivatives (A4.2).
+  std::mt19937 rng(99);
+  int count = 0, extremum_count = 0;
+  for (int degree : {2, 3, 3, 5, 8}) {
+    for (int trial = 0; trial < 30; ++trial) {
+      const auto c = castel::test::random_scaled_bezier<2>(rng, degree, true);
+      double size = 0;
+      for (const auto& p : c.poles()) size = std::max(size, max_abs(p - c.poles()[0]));
+      // Weights within [1/4, 4]: derivatives up to 16^k times the polynomial bound.
+      const double d1 = 16 * degree * 2 * size, d2 = 256 * degree * degree * 4 * size;
+      const auto roots = inflections(c);
+      count += static_cast<int>(roots.size());
+      check_sign_changes([&](double t) { return signed_area(c, t); }, roots, 1e-12 * d1 * d2);
+      const auto extrema = curvature_extrema(c);
+      extremum_count += static_cast<int>(extrema.size());
+      check_sign_changes([&](double t) { return curvature_numerator(c, t); }, extrema,
+                         1e-11 * d1 * d1 * d1 * d2 * 16 * degree);
+    }
+  }
+  BOOST_TEST_MESSAGE(count << " rational inflections, " << extremum_count << " extrema");
+  BOOST_TEST(count > 50);
+  BOOST_TEST(extremum_count > 100);
 }
 
 // Random cubics and random curves up to degree 15 (fixed seed): each reported root is a sign

@@ -92,6 +92,64 @@ std::pair<Bernstein, Bernstein> hodograph_coordinates(const Bezier<2>& curve) {
   return {x, y};
 }
 
+// The homogeneous coordinates (w (P - P0), w) of a rational Bézier curve as Bernstein
+// polynomials. Translated to the first pole: curvature does not see translations, and the
+// cancellation in det(H, H', H'') is then relative to the curve's size, not its position.
+// (X, Y) and W are scaled by powers of two (positive factors: no sign changes). Empty when
+// the curve is one point.
+struct Homogeneous {
+  Bernstein x, y, w;
+};
+
+Homogeneous homogeneous_coordinates(const Bezier<2>& curve) {
+  const auto& P = curve.poles();
+  double big = 0, wbig = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    big = std::fmax(big, max_abs(P[i] - P[0]));
+    wbig = std::fmax(wbig, curve.weight(static_cast<int>(i)));
+  }
+  if (!(big > 0)) return {};
+  const int e = std::ilogb(big), ew = std::ilogb(wbig);
+  Homogeneous h;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double w = std::ldexp(curve.weight(static_cast<int>(i)), -ew);
+    const Vec2 q = P[i] - P[0];
+    h.x.c.push_back(w * std::ldexp(q[0], -e));
+    h.y.c.push_back(w * std::ldexp(q[1], -e));
+    h.w.c.push_back(w);
+  }
+  for (Bernstein* f : {&h.x, &h.y, &h.w}) {
+    f->mag = f->c;
+    for (auto& v : f->mag) v = std::fabs(v);
+  }
+  return h;
+}
+
+// det(H, H', H''), of degree 3p - 3: C' x C'' = det / W^3 (Farin, "Curves and Surfaces for
+// CAGD", §13.3 for the curvature of rational curves), so it has the sign of the curvature.
+Bernstein homogeneous_determinant(const Homogeneous& h) {
+  const Bernstein x1 = derivative(h.x), y1 = derivative(h.y), w1 = derivative(h.w);
+  const Bernstein x2 = derivative(x1), y2 = derivative(y1), w2 = derivative(w1);
+  const Bernstein a = combine(product(y1, w2), -1.0, product(w1, y2));
+  const Bernstein b = combine(product(x1, w2), -1.0, product(w1, x2));
+  const Bernstein c = combine(product(x1, y2), -1.0, product(y1, x2));
+  return combine(combine(product(h.x, a), -1.0, product(h.y, b)), 1.0, product(h.w, c));
+}
+
+// kappa = det W^3 / |G|^3 with G = W H' - W' H (the (x, y) part, C' = G / W^2), so
+// kappa' = W^2 ((det' W + 3 det W') |G|^2 - 3 det W (G . G')) / |G|^5: the bracket, of
+// degree 8p - 6.
+Bernstein rational_curvature_derivative_numerator(const Homogeneous& h) {
+  const Bernstein det = homogeneous_determinant(h);
+  const Bernstein w1 = derivative(h.w);
+  const Bernstein gx = combine(product(h.w, derivative(h.x)), -1.0, product(w1, h.x));
+  const Bernstein gy = combine(product(h.w, derivative(h.y)), -1.0, product(w1, h.y));
+  const Bernstein speed2 = combine(product(gx, gx), 1.0, product(gy, gy));
+  const Bernstein tangential = combine(product(gx, derivative(gx)), 1.0, product(gy, derivative(gy)));
+  const Bernstein growth = combine(product(derivative(det), h.w), 3.0, product(det, w1));
+  return combine(product(growth, speed2), -3.0, product(product(det, h.w), tangential));
+}
+
 // Coefficients below their rounding bound become 0; true when all of them do.
 bool snap_to_zero(Bernstein& f) {
   const double k = 8.0 * (f.degree() + 8) * eps;
@@ -103,8 +161,12 @@ bool snap_to_zero(Bernstein& f) {
   return all_zero;
 }
 
-// x'y'' - y'x'', degree 2p - 3 (p >= 2). Empty for a point.
+// x'y'' - y'x'', degree 2p - 3 (p >= 2); det(H, H', H'') when rational. Empty for a point.
 Bernstein signed_area_polynomial(const Bezier<2>& curve) {
+  if (curve.is_rational()) {
+    const Homogeneous h = homogeneous_coordinates(curve);
+    return h.x.c.empty() ? Bernstein{} : homogeneous_determinant(h);
+  }
   const auto [x1, y1] = hodograph_coordinates(curve);
   if (x1.c.empty()) return {};
   const Bernstein x2 = derivative(x1), y2 = derivative(y1);
@@ -114,6 +176,10 @@ Bernstein signed_area_polynomial(const Bezier<2>& curve) {
 // (x'y''' - y'x''')(x'^2 + y'^2) - 3 (x'y'' - y'x'')(x'x'' + y'y''), degree 4p - 6 (p >= 2).
 // x'y''' - y'x''' is the derivative of x'y'' - y'x''.
 Bernstein curvature_derivative_numerator(const Bezier<2>& curve) {
+  if (curve.is_rational()) {
+    const Homogeneous h = homogeneous_coordinates(curve);
+    return h.x.c.empty() ? Bernstein{} : rational_curvature_derivative_numerator(h);
+  }
   const auto [x1, y1] = hodograph_coordinates(curve);
   if (x1.c.empty()) return {};
   const Bernstein x2 = derivative(x1), y2 = derivative(y1);
@@ -232,20 +298,16 @@ double checked_tolerance(double tolerance, const Domain& d) {
 }
 
 template <class Polynomial>
-std::vector<double> bezier_features(const Bezier<2>& curve, double tolerance, const char* what,
+std::vector<double> bezier_features(const Bezier<2>& curve, double tolerance,
                                     Polynomial polynomial) {
-  if (curve.is_rational())
-    throw Error(std::string(what) + ": rational curves are not supported yet");
   const double tol = checked_tolerance(tolerance, curve.domain());
   if (curve.degree() < 2) return {};
   return sign_changes(polynomial(curve), 0.0, 1.0, tol).roots;
 }
 
 template <class Polynomial>
-std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, const char* what,
+std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance,
                                      Polynomial polynomial) {
-  if (curve.is_rational())
-    throw Error(std::string(what) + ": rational curves are not supported yet");
   const Domain dom = curve.domain();
   const double tol = checked_tolerance(tolerance, dom);
   if (curve.degree() < 2) return {};
@@ -273,21 +335,19 @@ std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, 
 }  // namespace
 
 std::vector<double> inflections(const Bezier<2>& curve, double tolerance) {
-  return bezier_features(curve, tolerance, "inflections", signed_area_polynomial);
+  return bezier_features(curve, tolerance, signed_area_polynomial);
 }
 
 std::vector<double> inflections(const BSpline<2>& curve, double tolerance) {
-  return bspline_features(curve, tolerance, "inflections", signed_area_polynomial);
+  return bspline_features(curve, tolerance, signed_area_polynomial);
 }
 
 std::vector<double> curvature_extrema(const Bezier<2>& curve, double tolerance) {
-  return bezier_features(curve, tolerance, "curvature_extrema",
-                         curvature_derivative_numerator);
+  return bezier_features(curve, tolerance, curvature_derivative_numerator);
 }
 
 std::vector<double> curvature_extrema(const BSpline<2>& curve, double tolerance) {
-  return bspline_features(curve, tolerance, "curvature_extrema",
-                          curvature_derivative_numerator);
+  return bspline_features(curve, tolerance, curvature_derivative_numerator);
 }
 
 }  // namespace castel

@@ -1,4 +1,4 @@
-// Inflections and curvature extrema of planar polynomial curves, found on the exact
+// Inflections and curvature extrema of planar curves, polynomial or rational, found on the exact
 // Bernstein form of the polynomials whose sign they are about (Farouki and Rajan 1988,
 // "Algorithms for polynomials in Bernstein form": products, derivatives, subdivision).
 //
@@ -21,10 +21,11 @@
 
 namespace castel {
 
-/// Parameters inside the domain where the signed curvature of a planar polynomial curve
+/// Parameters inside the domain where the signed curvature of a planar curve
 /// changes sign (x'y'' - y'x'' has a root of odd multiplicity), in increasing order, each
 /// within `tolerance` in t (-1: 1e-14 of the domain length; otherwise finite and > 0).
 /// x'y'' - y'x'' is formed exactly (up to rounding) in Bernstein form, degree 2p - 3.
+/// Throws castel::Error naming `tolerance` when it is neither -1 nor finite and > 0.
 /// - A straight line (x'y'' - y'x'' identically 0) and a zero-length curve have none.
 /// - An ordinary cusp (C' = 0, C'' x C''' != 0) is not an inflection: x'y'' - y'x'' has a
 ///   double root there.
@@ -34,22 +35,23 @@ namespace castel {
 ///   are straight carry no sign: a change of sign across them is reported at the start of
 ///   the straight part. A periodic curve's seam counts as a knot (reported as its domain's
 ///   first parameter).
-/// Rational curves throw castel::Error ("inflections: rational curves are not supported yet").
+/// Rational curves: the sign of det(H, H', H'') of the homogeneous curve H = (w x, w y, w),
+/// degree 3p - 3, since C' x C'' = det / w^3 with w > 0.
 std::vector<double> inflections(const Bezier<2>& curve, double tolerance = -1);
 std::vector<double> inflections(const BSpline<2>& curve, double tolerance = -1);
 
 /// Parameters of the local extrema of the signed curvature kappa, where kappa' changes sign,
 /// with the same rules. kappa' = N / |C'|^5 with N = (x'y''' - y'x''')(x'^2 + y'^2)
 /// - 3 (x'y'' - y'x'')(x'x'' + y'y''), of degree 4p - 6, formed in Bernstein form.
-/// - A circle-like curve of constant curvature (N identically 0 to rounding) and a line have
-///   none; so do curves of degree 1.
+/// - A line (N identically 0) and a zero-length curve have none; so do curves of degree 1.
 /// - An ordinary cusp is reported: N changes sign there (a triple root) and |kappa| -> inf.
 /// - At an inflection |kappa| has a minimum 0 but kappa need not have an extremum: it is
 ///   reported only when kappa' changes sign.
 /// - B-spline: a knot is reported when kappa' changes sign across it; a jump of kappa at a
 ///   knot (a C1 joint) with kappa' keeping its sign is not.
-/// Rational curves throw castel::Error
-/// ("curvature_extrema: rational curves are not supported yet").
+/// Rational curves: kappa' = w^2 ((det' w + 3 det w') |G|^2 - 3 det w (G . G')) / |G|^5 with
+/// G = w H' - w' H (its (x, y) part) and det as for inflections; the bracket has degree
+/// 8p - 6. A circular arc (kappa constant, the bracket 0 to rounding) has no extremum.
 std::vector<double> curvature_extrema(const Bezier<2>& curve, double tolerance = -1);
 std::vector<double> curvature_extrema(const BSpline<2>& curve, double tolerance = -1);
 
