@@ -26,6 +26,8 @@ namespace castel {
 /// within `tolerance` in t (-1: 1e-14 of the domain length; otherwise finite and > 0).
 /// x'y'' - y'x'' is formed exactly (up to rounding) in Bernstein form, degree 2p - 3.
 /// Throws castel::Error naming `tolerance` when it is neither -1 nor finite and > 0.
+/// Sign changes closer together than `tolerance` count by parity: an odd cluster gives one
+/// parameter, an even one none.
 /// - A straight line (x'y'' - y'x'' identically 0) and a zero-length curve have none.
 /// - An ordinary cusp (C' = 0, C'' x C''' != 0) is not an inflection: x'y'' - y'x'' has a
 ///   double root there.
