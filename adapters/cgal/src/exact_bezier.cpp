@@ -4,43 +4,26 @@
 #include <CGAL/Arr_Bezier_curve_traits_2.h>
 #include <CGAL/CORE_algebraic_number_traits.h>
 #include <CGAL/Cartesian.h>
-#include <CGAL/Exact_rational.h>
-#include <gmpxx.h>
-#include <mpfr.h>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "castel/error.hpp"
+#include "exact_arithmetic.hpp"
 
 namespace castel::cgal {
 namespace {
 
-using Q = CGAL::Exact_rational;
-static_assert(std::is_same_v<Q, mpq_class>,
-              "castel::cgal expects CGAL built with GMPXX (Exact_rational = mpq_class)");
-
-template <int M>
-using QVec = std::array<Q, M>;
-
-/// The double nearest to q, ties to even: MPFR rounds the exact rational to 53 bits once.
-/// (mpq_get_d truncates, so it is not used.) Subnormal results are not a concern at CAD
-/// magnitudes; MPFR's wide exponent range would round those twice.
-double nearest(mpq_srcptr q) {
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_set_q(x, q, MPFR_RNDN);
-  const double d = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  return d;
-}
-
-double nearest(const Q& q) { return nearest(q.get_mpq_t()); }
+using detail::check_order;
+using detail::nearest;
+using detail::Q;
+using detail::QVec;
+using detail::quotient_rule;
+using detail::round_all;
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -62,10 +45,6 @@ Q checked_parameter(long num, long den) {
   Q t{mpz_class(num), mpz_class(den)};
   t.canonicalize();
   return t;
-}
-
-void check_order(int k) {
-  if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
 }
 
 /// Derivatives 0..k at t of the polynomial Bézier curve with poles q (any dimension M):
@@ -91,14 +70,6 @@ std::vector<QVec<M>> polynomial_derivatives(std::vector<QVec<M>> q, int k, const
 }
 
 template <int D>
-std::vector<Vec<D>> round_all(const std::vector<QVec<D>>& e) {
-  std::vector<Vec<D>> out(e.size());
-  for (std::size_t j = 0; j < e.size(); ++j)
-    for (int c = 0; c < D; ++c) out[j][c] = nearest(e[j][c]);
-  return out;
-}
-
-template <int D>
 std::vector<QVec<D>> exact_derivatives_q(const Bezier<D>& curve, const Q& t, int k) {
   check_order(k);
   const auto& poles = curve.poles();
@@ -115,22 +86,7 @@ std::vector<QVec<D>> exact_derivatives_q(const Bezier<D>& curve, const Q& t, int
     for (int c = 0; c < D; ++c) h[i][c] = Q(poles[i][c]) * w;
     h[i][D] = w;
   }
-  const std::vector<QVec<D + 1>> a = polynomial_derivatives<D + 1>(std::move(h), k, t);
-  // C^(j) = (A^(j) - sum_{i=1..j} C(j,i) w^(i) C^(j-i)) / w.
-  std::vector<QVec<D>> d(static_cast<std::size_t>(k) + 1);
-  const Q& w0 = a[0][D];
-  for (int j = 0; j <= k; ++j) {
-    QVec<D> v;
-    for (int c = 0; c < D; ++c) v[c] = a[j][c];
-    Q binom = 1;  // C(j, i)
-    for (int i = 1; i <= j; ++i) {
-      binom = binom * (j - i + 1) / i;
-      const Q f = binom * a[i][D];
-      for (int c = 0; c < D; ++c) v[c] -= f * d[j - i][c];
-    }
-    for (int c = 0; c < D; ++c) d[j][c] = v[c] / w0;
-  }
-  return d;
+  return quotient_rule<D>(polynomial_derivatives<D + 1>(std::move(h), k, t));
 }
 
 // CGAL's arrangement traits on CORE rationals, as in the notes (§2.2).
