@@ -133,7 +133,8 @@ std::vector<double> test_parameters(const BSpline<D>& c, std::mt19937& rng, int 
 }  // namespace
 
 // A B-spline with knots 0^(p+1) 1^(p+1) is its Bézier curve; both references are exact and
-// round once, so they must agree bit for bit, at every order up to p + 1 and on both sides.
+// round once, so they must agree bit for bit, at orders up to min(p + 1, 4) (p + 1 is zero)
+// and on both sides.
 template <int D>
 void check_bezier_equivalence(bool rational) {
   std::mt19937 rng(rational ? 41u + D : 17u + D);
@@ -147,10 +148,11 @@ void check_bezier_equivalence(bool rational) {
       const BSpline<D> s(p, knots, b.poles(), b.weights());
       std::vector<double> ts{0.0, 1.0, 0.5, 1e-9, 1.0 - 1e-9};
       for (int i = 0; i < 5; ++i) ts.push_back(u01(rng));
+      const int order = std::min(p + 1, max_order + 1);
       for (double t : ts)
         for (Side side : {Side::left, Side::right}) {
-          const auto eb = exact_derivatives(b, t, p + 1);
-          const auto es = exact_derivatives(s, t, p + 1, side);
+          const auto eb = exact_derivatives(b, t, order);
+          const auto es = exact_derivatives(s, t, order, side);
           BOOST_REQUIRE_EQUAL(eb.size(), es.size());
           for (std::size_t j = 0; j < eb.size(); ++j)
             for (int k = 0; k < D; ++k) {
@@ -182,7 +184,7 @@ BOOST_AUTO_TEST_CASE(equals_exact_bezier_rational) {
 // basis functions covers the span, so none is shorter than h). Bounds: points within
 // 8 p ulps (The NURBS Book A2.3's triangle has p levels of a few roundings each, the sum
 // over p + 1 poles adds p more; the rational quotient doubles it), derivatives within
-// 16 p ulps of their unit.
+// 4 p ulps of their generous unit (seen: under 6 ulps for points, under 1.2 for d1..d3).
 struct Worst {
   double ulps[max_order + 1] = {0, 0, 0, 0};
   double vs_bound = 0;
@@ -208,7 +210,7 @@ void measure_kernel(std::mt19937& rng, bool rational, bool periodic, Worst& wors
             if (j > 0) unit *= 2.0 * std::max(p - j + 1, 1) * ratio / h;
             const double e = castel::max_abs(kernel[static_cast<std::size_t>(j)] -
                                               exact[static_cast<std::size_t>(j)]) / unit;
-            const double bound = (j == 0 ? 8.0 : 16.0) * p * (rational ? 2.0 : 1.0);
+            const double bound = (j == 0 ? 8.0 : 4.0) * p * (rational ? 2.0 : 1.0);
             worst.ulps[j] = std::max(worst.ulps[j], e);
             worst.vs_bound = std::max(worst.vs_bound, e / bound);
           }
