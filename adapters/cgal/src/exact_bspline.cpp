@@ -1,6 +1,7 @@
-// Exact B-spline / NURBS derivatives: exact de Boor on polynomial-valued control points
-// gives the span's coordinate functions (their Taylor polynomials at t, to degree k) as
-// CGAL::Polynomial<Exact_rational>, which CGAL differentiates and evaluates exactly.
+// Exact B-spline / NURBS derivatives: exact, division-free de Boor on polynomial-valued
+// control points gives the span's coordinate functions (their Taylor polynomials at t, to
+// degree k, times a known constant) as CGAL::Polynomial<Exact_rational>, which CGAL
+// differentiates and evaluates exactly.
 #include "castel/cgal/exact_bspline.hpp"
 
 #include <CGAL/Polynomial.h>
@@ -37,28 +38,43 @@ Poly truncated(const Poly& f, int k) {
 
 /// The curve on span `span` (knots[span] < knots[span + 1]) near t, as polynomials in the
 /// shifted variable s = x - t truncated above degree k, one per coordinate of `poles` (the
-/// span's p + 1 poles): de Boor's algorithm (de Boor 1972; The NURBS Book §5.3, point by
-/// knot insertion) run on constant polynomials with the blending factor
-/// alpha = (x - u_a) / (u_b - u_a) = ((t - u_a) + s) / (u_b - u_a) kept as a linear
-/// polynomial. Shifting to t keeps the coefficients the size of the derivatives (about 0
-/// they would carry powers of the knots) and the truncation keeps the work O(p^2 k).
-/// `knots` holds the span's 2p knots u[span - p + 1 .. span + p]; every denominator
-/// u_b - u_a covers [knots[span], knots[span + 1]], so it is positive.
+/// span's p + 1 poles), all multiplied by one positive constant `scale` that the caller
+/// divides out: de Boor's algorithm (de Boor 1972; The NURBS Book §5.3, point by knot
+/// insertion) run on constant polynomials,
+///   d_j <- ((u_b - x) d_(j-1) + (x - u_a) d_j) / (u_b - u_a),  x - u_a = (t - u_a) + s,
+/// without its divisions: level r multiplies d_j by the product of the other
+/// denominators of its level instead, so the whole level shares one denominator. Every
+/// input is a double, hence a dyadic rational; without divisions every intermediate stays
+/// dyadic and GMP's canonicalisation (a gcd per operation) stays cheap, where dividing
+/// would spread full-mantissa knot differences through every denominator. Shifting to t
+/// keeps the coefficients the size of the derivatives and the truncation keeps the work
+/// O(p^2 k). `knots` holds the span's 2p knots u[span - p + 1 .. span + p]; every
+/// denominator u_b - u_a covers [knots[span], knots[span + 1]], so it is positive.
 template <int M>
 PolyVec<M> span_polynomials(const std::vector<QVec<M>>& poles, const std::vector<Q>& knots,
-                            int p, const Q& t, int k) {
+                            int p, const Q& t, int k, Q& scale) {
   const auto P = static_cast<std::size_t>(p);
   std::vector<PolyVec<M>> d(P + 1);
   for (std::size_t j = 0; j <= P; ++j)
     for (int c = 0; c < M; ++c) d[j][c] = Poly(poles[j][c]);
-  for (std::size_t r = 1; r <= P; ++r)
+  scale = 1;
+  std::vector<Q> length(P + 1), before(P + 2), after(P + 2);
+  for (std::size_t r = 1; r <= P; ++r) {
+    for (std::size_t j = r; j <= P; ++j) length[j] = knots[j + P - r] - knots[j - 1];
+    // before[j] = product of length[r..j-1], after[j] = product of length[j+1..p].
+    before[r] = 1;
+    for (std::size_t j = r; j <= P; ++j) before[j + 1] = before[j] * length[j];
+    after[P] = 1;
+    for (std::size_t j = P; j > r; --j) after[j - 1] = after[j] * length[j];
+    scale *= before[P + 1];
     for (std::size_t j = P; j >= r; --j) {
-      const Q& a = knots[j - 1];
-      const Q span_length = knots[j + P - r] - a;
-      const Poly alpha(Q((t - a) / span_length), Q(1 / span_length));
+      const Q others = before[j] * after[j];
+      const Poly to_b(Q(others * (knots[j + P - r] - t)), Q(-others));  // (u_b - x) * others
+      const Poly from_a(Q(others * (t - knots[j - 1])), others);         // (x - u_a) * others
       for (int c = 0; c < M; ++c)
-        d[j][c] = truncated(d[j - 1][c] + alpha * (d[j][c] - d[j - 1][c]), k);
+        d[j][c] = truncated(to_b * d[j - 1][c] + from_a * d[j][c], k);
     }
+  }
   return d[P];
 }
 
@@ -114,11 +130,18 @@ std::vector<Vec<D>> exact_derivatives(const BSpline<D>& curve, double t, int k, 
   for (int m = 0; m < 2 * p; ++m)
     knots[static_cast<std::size_t>(m)] = Q(curve.knots()[static_cast<std::size_t>(span - p + 1 + m)]);
   const Q exact_t(u);  // exact: every double is a rational
-  if (!curve.is_rational())
-    return round_all<D>(polynomial_derivatives<D>(
-        span_polynomials<D>(span_poles<D, D>(curve, span), knots, p, exact_t, k), k));
+  Q scale;
+  if (!curve.is_rational()) {
+    std::vector<QVec<D>> d = polynomial_derivatives<D>(
+        span_polynomials<D>(span_poles<D, D>(curve, span), knots, p, exact_t, k, scale), k);
+    for (auto& v : d)
+      for (auto& x : v) x /= scale;
+    return round_all<D>(d);
+  }
+  // The common scale of the numerator and the weight function cancels in the quotient.
   return round_all<D>(quotient_rule<D>(polynomial_derivatives<D + 1>(
-      span_polynomials<D + 1>(span_poles<D, D + 1>(curve, span), knots, p, exact_t, k), k)));
+      span_polynomials<D + 1>(span_poles<D, D + 1>(curve, span), knots, p, exact_t, k, scale),
+      k)));
 }
 
 template std::vector<Vec<2>> exact_derivatives<2>(const BSpline<2>&, double, int, Side);
