@@ -2,9 +2,11 @@
 // rationals, the yardstick for BSpline::derivatives.
 //
 // The curve's double poles, weights and knots and the same double t are replayed as exact
-// rationals; the span's homogeneous coordinate functions are built as exact polynomials in
-// t, differentiated exactly, evaluated at t, divided by the weight function exactly (the
-// quotient rule) and each coordinate is rounded once to the nearest double (ties to even).
+// rationals; the span's homogeneous coordinate functions are built as exact polynomials
+// (CGAL::Polynomial, their Taylor polynomials at t to degree k) by de Boor's algorithm,
+// differentiated exactly, evaluated at t, divided by the weight function exactly (the
+// quotient rule, The NURBS Book eq. 4.8) and each coordinate is rounded once to the nearest
+// double (ties to even).
 //
 // CGAL is not included here: it stays inside the adapter's sources.
 #pragma once
