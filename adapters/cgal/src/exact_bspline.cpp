@@ -4,6 +4,11 @@
 // differentiates and evaluates exactly.
 #include "castel/cgal/exact_bspline.hpp"
 
+// GCC 12 at -O2 (not -O3) reports CGAL's reference-counted Polynomial handle, replaced
+// on assignment, as a use after free; it is a false positive inside CGAL's Handle.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+#pragma GCC diagnostic ignored "-Wuse-after-free"
+#endif
 #include <CGAL/Polynomial.h>
 #include <CGAL/Polynomial_traits_d.h>
 
