@@ -71,6 +71,11 @@ if(TARGET castel AND TARGET test_cli)
   else()
     target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_OCCT=0)
   endif()
+  if(TARGET castel_occt AND TARGET castel_cgal)  # castel verify is built
+    target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_VERIFY=1)
+  else()
+    target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_VERIFY=0)
+  endif()
   add_dependencies(test_cli castel)
 endif()
 

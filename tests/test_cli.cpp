@@ -427,3 +427,48 @@ BOOST_AUTO_TEST_CASE(bad_cad_files_exit_2) {
   BOOST_TEST(shifted.out.find("OCCT made no edge of entity D1 (IGESBasic_Group)") != std::string::npos, shifted.out);
 }
 #endif
+
+#if CASTEL_TEST_WITH_VERIFY
+// castel verify: the kernel and OCCT against exact arithmetic. Random curves pass; a kernel
+// result moved on purpose (--perturb, hidden) is caught: exit 1 and the check named.
+BOOST_AUTO_TEST_CASE(verify_passes_and_catches_a_perturbed_kernel) {
+  // 40 random curves: the kernel within its limits of exact arithmetic, and the OCCT round
+  // trip; the curve-by-curve comparison with OCCT is reported (one cubic's D2 of seed 1 is
+  // 7.9e-15 of its size off where OCCT's is 1.6e-15: a known defect for 4/10).
+  const Run r = cli("verify --random 40 --seed 1 --format json");
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j["curves"] == 40);
+  auto check = [](const nlohmann::json& doc, const std::string& what) {
+    for (const auto& c : doc["checks"])
+      if (c["what"] == what) return c;
+    return nlohmann::json();
+  };
+  for (const std::string what : {"kernel D0 vs exact, degree <= 7", "kernel D0 vs exact, degree > 7",
+                                 "kernel D1 vs exact", "kernel D2 vs exact", "OCCT round trip bit for bit (curves)",
+                                 "kernel D0 no further from exact than OCCT (curves)"}) {
+    BOOST_TEST(check(j, what)["ok"] == true, what << ": " << check(j, what).dump());
+    BOOST_TEST(check(j, what)["n"].get<int>() > 0, what);
+  }
+  BOOST_TEST(r.code == (j["ok"] == true ? 0 : 1));
+  // Moved by 1e-10 of the size, the kernel's points fail their checks: exit 1.
+  const Run bad = cli("verify --random 40 --seed 1 --perturb 1e-10 --format json");
+  BOOST_TEST(bad.code == 1, bad.err);
+  const auto b = nlohmann::json::parse(bad.out);
+  BOOST_TEST(b["ok"] == false);
+  BOOST_TEST(check(b, "kernel D0 vs exact, degree <= 7")["ok"] == false);
+  BOOST_TEST(check(b, "kernel D0 vs exact, degree <= 7")["max_rel"].get<double>() >= 1e-10 * 0.999);
+  BOOST_TEST(check(b, "kernel D0 vs exact, degree > 7")["ok"] == false);
+  // The bundled samples pass every check (their Lagrange curves have no exact reference here).
+  const Run docs = cli("verify " + sample + " " CASTEL_SOURCE_DIR "/data/samples/families.json");
+  BOOST_TEST(docs.code == 0, docs.out + docs.err);
+  BOOST_TEST(docs.out.find("castel verify: 18 curves (2 Lagrange curves skipped)") == 0u, docs.out);
+  BOOST_TEST(cli("verify").err == "castel: error: verify needs FILE... or --random N\n");
+}
+
+BOOST_AUTO_TEST_CASE(verify_on_real_files, *boost::unit_test::precondition(castel::test::have_real_files())) {
+  for (const std::string file : {"occt_screw.stp", "occt_hammer.igs", "key_k1_catia.stp"}) {
+    const Run r = cli("verify " + real_files + file);
+    BOOST_TEST(r.code == 0, file << ": " << r.out + r.err);
+  }
+}
+#endif

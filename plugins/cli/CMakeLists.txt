@@ -1,5 +1,6 @@
 # The castel command-line tool. STEP, IGES and BREP files need the OCCT adapter; without it
-# the tool reads and writes curve documents only (model_input.cpp is left out).
+# the tool reads and writes curve documents only (model_input.cpp is left out). `verify`
+# needs both the OCCT and the CGAL adapters (command_verify.cpp).
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -7,6 +8,9 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB CASTEL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT TARGET castel_occt)
   list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "model_input\\.cpp$")
+endif()
+if(NOT (TARGET castel_occt AND TARGET castel_cgal))
+  list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "command_verify\\.cpp$")
 endif()
 add_executable(castel ${CASTEL_CLI_SOURCES})
 target_link_libraries(castel PRIVATE castel::kernel castel::json CLI11::CLI11 fmt::fmt
@@ -16,5 +20,11 @@ if(TARGET castel_occt)
   target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_OCCT=1)
 else()
   target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_OCCT=0)
+endif()
+if(TARGET castel_occt AND TARGET castel_cgal)
+  target_link_libraries(castel PRIVATE castel::cgal)
+  target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_VERIFY=1)
+else()
+  target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_VERIFY=0)
 endif()
 install(TARGETS castel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

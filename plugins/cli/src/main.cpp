@@ -15,8 +15,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "castel 0.1.0");
   std::map<const CLI::App*, castel::cli::Action> actions;
-  for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert,
-                    castel::cli::add_fit}) {
+  for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert, castel::cli::add_fit
+#if CASTEL_CLI_WITH_VERIFY
+                    , castel::cli::add_verify
+#endif
+       }) {
     const std::size_t before = app.get_subcommands({}).size();
     auto action = add(app);
     actions[app.get_subcommands({})[before]] = std::move(action);
