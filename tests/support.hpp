@@ -1,6 +1,7 @@
 // Helpers shared by the test suites.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -40,6 +41,21 @@ Bezier<D> random_scaled_bezier(std::mt19937& rng, int degree, bool rational) {
   if (rational)
     for (int i = 0; i <= degree; ++i) weights.push_back(std::exp(log_w(rng)));
   return Bezier<D>(std::move(poles), std::move(weights));
+}
+
+/// The largest |coordinate| of a curve's poles.
+template <class Curve>
+double pole_size(const Curve& c) {
+  double m = 0;
+  for (const auto& p : c.poles()) m = std::max(m, max_abs(p));
+  return m;
+}
+
+/// The largest weight over the smallest (1 for a polynomial curve).
+inline double weight_ratio(const std::vector<double>& w) {
+  if (w.empty()) return 1.0;
+  const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
+  return *hi / *lo;
 }
 
 }  // namespace castel::test

@@ -29,19 +29,6 @@ constexpr int params_per_curve = 24;
 constexpr int max_order = 3;
 
 template <int D>
-double polygon_size(const Bezier<D>& b) {
-  double m = 0;
-  for (const auto& p : b.poles()) m = std::max(m, castel::max_abs(p));
-  return m;
-}
-
-double weight_ratio(const std::vector<double>& w) {
-  if (w.empty()) return 1.0;
-  const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
-  return *hi / *lo;
-}
-
-template <int D>
 double max_abs_diff(const Vec<D>& a, const Vec<D>& b) {
   return castel::max_abs(a - b);
 }
@@ -102,8 +89,8 @@ Worst measure(std::mt19937& rng, bool rational) {
   for (int n = 1; n <= max_degree; ++n)
     for (int c = 0; c < curves_per_degree; ++c) {
       const Bezier<D> b = castel::test::random_scaled_bezier<D>(rng, n, rational);
-      const double ratio = weight_ratio(b.weights());
-      const double unit = polygon_size(b) * ratio * DBL_EPSILON;
+      const double ratio = castel::test::weight_ratio(b.weights());
+      const double unit = castel::test::pole_size(b) * ratio * DBL_EPSILON;
       for (double t : random_parameters(rng)) {
         const std::vector<Vec<D>> exact = castel::cgal::exact_derivatives(b, t, max_order);
         BOOST_REQUIRE(bool(castel::cgal::exact_point(b, t) == exact[0]));

@@ -106,19 +106,6 @@ BSpline<D> random_bspline(std::mt19937& rng, int p, bool rational, bool periodic
   return BSpline<D>(p, std::move(knots), random_poles<D>(rng, n), std::move(w));
 }
 
-template <int D>
-double pole_size(const BSpline<D>& c) {
-  double m = 0;
-  for (const auto& p : c.poles()) m = std::max(m, castel::max_abs(p));
-  return m;
-}
-
-double weight_ratio(const std::vector<double>& w) {
-  if (w.empty()) return 1.0;
-  const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
-  return *hi / *lo;
-}
-
 /// The ends of the domain, every interior knot, and random parameters inside.
 template <int D>
 std::vector<double> test_parameters(const BSpline<D>& c, std::mt19937& rng, int random_count) {
@@ -196,7 +183,7 @@ void measure_kernel(std::mt19937& rng, bool rational, bool periodic, Worst& wors
   for (int p = 1; p <= max_degree; ++p)
     for (int c = 0; c < (p <= 10 ? 3 : 1); ++c) {
       const BSpline<D> s = random_bspline<D>(rng, p, rational, periodic);
-      const double ratio = weight_ratio(s.weights());
+      const double ratio = castel::test::weight_ratio(s.weights());
       for (double t : test_parameters(s, rng, 4))
         for (Side side : {Side::left, Side::right}) {
           const auto exact = exact_derivatives(s, t, max_order, side);
@@ -205,7 +192,7 @@ void measure_kernel(std::mt19937& rng, bool rational, bool periodic, Worst& wors
           const int span = s.find_span(t, side);
           const double h = s.knots()[static_cast<std::size_t>(span) + 1] -
                            s.knots()[static_cast<std::size_t>(span)];
-          double unit = pole_size(s) * ratio * DBL_EPSILON;
+          double unit = castel::test::pole_size(s) * ratio * DBL_EPSILON;
           for (int j = 0; j <= max_order; ++j) {
             if (j > 0) unit *= 2.0 * std::max(p - j + 1, 1) * ratio / h;
             const double e = castel::max_abs(kernel[static_cast<std::size_t>(j)] -
@@ -393,7 +380,7 @@ BOOST_AUTO_TEST_CASE(degree_25_with_30_spans) {
     const auto e = exact_derivatives(c, t, 3);
     const auto k = c.derivatives(t, 3);
     worst = std::max(worst, castel::max_abs(e[0] - k[0]) /
-                                (pole_size(c) * weight_ratio(c.weights()) * DBL_EPSILON));
+                                (castel::test::pole_size(c) * castel::test::weight_ratio(c.weights()) * DBL_EPSILON));
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -9,22 +9,6 @@ namespace castel {
 
 namespace {
 
-// de Casteljau's triangle: the left edge gives the poles over [0, t], the right edge
-// (read backwards) those over [t, 1].
-template <class P>
-std::pair<std::vector<P>, std::vector<P>> de_casteljau_split(std::vector<P> q, double t) {
-  const std::size_t n = q.size() - 1;
-  std::vector<P> left(n + 1), right(n + 1);
-  left[0] = q[0];
-  right[n] = q[n];
-  for (std::size_t r = 1; r <= n; ++r) {
-    for (std::size_t i = 0; i + r <= n; ++i) q[i] = lerp(q[i], q[i + 1], t);
-    left[r] = q[0];
-    right[n - r] = q[n - r];
-  }
-  return {left, right};
-}
-
 void check_split_parameter(double t, const char* what) {
   if (!std::isfinite(t) || !(t > 0.0) || !(t < 1.0))
     throw Error(std::string(what) + " = " + fmt_number(t) + " must lie strictly inside (0, 1)");
@@ -36,10 +20,10 @@ template <int D>
 std::pair<Bezier<D>, Bezier<D>> split(const Bezier<D>& curve, double t) {
   check_split_parameter(t, "t");
   if (!curve.is_rational()) {
-    auto [l, r] = de_casteljau_split(curve.poles(), t);
+    auto [l, r] = detail::de_casteljau_split(curve.poles(), t);
     return {Bezier<D>(std::move(l)), Bezier<D>(std::move(r))};
   }
-  auto [l, r] = de_casteljau_split(curve.homogeneous(), t);
+  auto [l, r] = detail::de_casteljau_split(curve.homogeneous(), t);
   return {Bezier<D>::from_homogeneous(l), Bezier<D>::from_homogeneous(r)};
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "castel/bezier_subdivision.hpp"
 #include "castel/bspline_decomposition.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
@@ -214,20 +215,6 @@ int sign_variations(const std::vector<double>& b) {
   return count;
 }
 
-// de Casteljau at the local ratio r: the two halves' coefficients.
-std::pair<std::vector<double>, std::vector<double>> subdivide(std::vector<double> q, double r) {
-  const std::size_t n = q.size() - 1;
-  std::vector<double> left(n + 1), right(n + 1);
-  left[0] = q[0];
-  right[n] = q[n];
-  for (std::size_t level = 1; level <= n; ++level) {
-    for (std::size_t i = 0; i + level <= n; ++i) q[i] = (1 - r) * q[i] + r * q[i + 1];
-    left[level] = q[0];
-    right[n - level] = q[n - level];
-  }
-  return {left, right};
-}
-
 double value_at(std::vector<double> q, double r) {
   for (std::size_t level = 1; level < q.size(); ++level)
     for (std::size_t i = 0; i + level < q.size(); ++i) q[i] = (1 - r) * q[i] + r * q[i + 1];
@@ -265,7 +252,7 @@ void isolate(const std::vector<double>& b, double a, double c, double tol,
     if (first_sign(b) != last_sign(b)) roots.push_back(m);
     return;
   }
-  const auto [left, right] = subdivide(b, 0.5);
+  const auto [left, right] = detail::de_casteljau_split(b, 0.5);
   isolate(left, a, m, tol, roots);
   if (left.back() == 0.0 && last_sign(left) != 0 && last_sign(left) != first_sign(right))
     roots.push_back(m);  // an exact root on the split

@@ -3,10 +3,33 @@
 #pragma once
 
 #include <utility>
+#include <vector>
 
 #include "castel/bezier.hpp"
 
 namespace castel {
+
+namespace detail {
+
+/// de Casteljau's triangle on coefficients of any kind (points, homogeneous points, the
+/// scalars of a Bernstein polynomial): the left edge gives them over [0, t], the right edge
+/// (read backwards) over [t, 1]. Each step is (1 - t) a + t b.
+template <class P>
+std::pair<std::vector<P>, std::vector<P>> de_casteljau_split(std::vector<P> q, double t) {
+  const std::size_t n = q.size() - 1;
+  const double s = 1.0 - t;
+  std::vector<P> left(n + 1), right(n + 1);
+  left[0] = q[0];
+  right[n] = q[n];
+  for (std::size_t r = 1; r <= n; ++r) {
+    for (std::size_t i = 0; i + r <= n; ++i) q[i] = s * q[i] + t * q[i + 1];
+    left[r] = q[0];
+    right[n - r] = q[n - r];
+  }
+  return {left, right};
+}
+
+}  // namespace detail
 
 /// The pieces over [0, t] and [t, 1], each reparametrised to [0, 1]. 0 < t < 1.
 template <int D>
