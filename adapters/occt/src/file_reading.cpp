@@ -210,13 +210,11 @@ void collect_written_curves(XSControl_Reader& reader, ReadShape& out) {
   }
 }
 
-void check_status(IFSelect_ReturnStatus status, const std::string& path, const char* format,
-                  const std::vector<std::string>& messages) {
+// OCCT's own words on a failed read are in the messages read_model collects around it.
+void check_status(IFSelect_ReturnStatus status, const std::string& path, const char* format) {
   if (status == IFSelect_RetDone) return;
-  std::string why = status == IFSelect_RetVoid ? "it holds no " + std::string(format) + " data"
-                                               : "OCCT cannot read it as " + std::string(format);
-  if (!messages.empty()) why += " (" + messages.front() + ")";
-  throw Error(path + ": " + why);
+  throw Error(path + ": " + (status == IFSelect_RetVoid ? "it holds no " + std::string(format) + " data"
+                                                        : "OCCT cannot read it as " + std::string(format)));
 }
 
 template <class Reader>
@@ -248,7 +246,7 @@ void transfer(Reader& reader, const std::string& path, const Message_ProgressRan
 void read_step(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
   STEPControl_Reader reader;
   const StaticSetting sequence("read.step.sequence", healing("STEP", "FromSTEP", heal));
-  check_status(reader.ReadFile(path.c_str()), path, "STEP", out.warnings);
+  check_status(reader.ReadFile(path.c_str()), path, "STEP");
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
   reader.FileUnits(lengths, angles, solid_angles);
   if (!lengths.IsEmpty()) {
@@ -275,7 +273,7 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
   const StaticSetting sequence("read.iges.sequence", healing("IGES", "FromIGES", heal));
   // B-splines whole, not split at C0 knots (occt-cgal.md §1.9).
   const StaticSetting whole("read.iges.bspline.continuity", "0");
-  check_status(reader.ReadFile(path.c_str()), path, "IGES", out.warnings);
+  check_status(reader.ReadFile(path.c_str()), path, "IGES");
   IGESData_GlobalSection& global = reader.IGESModel()->ChangeGlobalSection();
   std::optional<LengthUnit> unit;
   for (const auto& u : length_units)

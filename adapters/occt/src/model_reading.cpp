@@ -18,6 +18,7 @@
 #include <optional>
 #include <system_error>
 
+#include "castel/bounding_box.hpp"
 #include "castel/bspline_reparametrization.hpp"
 #include "castel/error.hpp"
 #include "castel/occt/edge_conversion.hpp"
@@ -66,10 +67,7 @@ std::optional<ModelCurve> convert_edge(const TopoDS_Edge& edge, std::size_t inde
 void take_written(const BSpline<3>& written, ModelCurve& m) {
   const Domain a = written.domain(), b = m.curve.domain();
   if (a.first != b.first || a.last != b.last || written.degree() != m.curve.degree()) return;
-  Vec3 lo = written.poles()[0], hi = lo;
-  for (const auto& p : written.poles())
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  const double size = std::max(norm(hi - lo), 1e-300);
+  const double size = std::max(bounding_box(written).diagonal(), 1e-300);
   std::vector<double> breaks{a.first};
   for (const auto& [u, mult] : written.interior_knots()) breaks.push_back(u);
   breaks.push_back(a.last);

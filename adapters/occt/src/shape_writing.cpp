@@ -184,6 +184,7 @@ void check_real(double x, const std::string& file, const std::string& label,
 }  // namespace
 
 TopLevel top_level(const DocumentShapes& s, const char* format) {
+  const bool iges = std::string(format) == "IGES";
   TopLevel out;
   std::vector<std::size_t> owner(s.edges.size(), SIZE_MAX);  // the written wire holding each curve
   std::vector<std::vector<std::size_t>> wires_starting_at(s.edges.size());
@@ -204,9 +205,9 @@ TopLevel top_level(const DocumentShapes& s, const char* format) {
                !TopExp::LastVertex(wire_edge(s, w, k), Standard_True).IsSame(TopExp::FirstVertex(wire_edge(s, w, k + 1), Standard_True)))
         clash = s.labels[cs[k]] + " and " + s.labels[cs[k + 1]] +
                 " do not meet (within 1e-7), and the reader would move them to close the gap";
-      else if (std::string(format) == "IGES" && cs.size() == 1)
+      else if (iges && cs.size() == 1)
         clash = "it has one curve, and OCCT writes a one-edge wire as the edge alone";
-      else if (std::string(format) == "IGES" && s.wire_reversed[w][k])
+      else if (iges && s.wire_reversed[w][k])
         clash = "it runs " + s.labels[cs[k]] + " reversed, and IGES keeps a reversed copy of it";
     }
     const std::string label = "wires[" + std::to_string(w) + "]" + (s.wire_names[w].empty() ? "" : " '" + s.wire_names[w] + "'");

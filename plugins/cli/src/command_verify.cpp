@@ -59,21 +59,13 @@ struct CurveResult {
   bool round_trip = true;  // from_occt(to_occt(c)) bit for bit
 };
 
-template <int D>
-double norm_of(const Vec<D>& v) {
-  double s = 0;
-  for (int j = 0; j < D; ++j) s += v[j] * v[j];
-  return std::sqrt(s);
-}
-
 // |a - exact| in ulps of the larger of the exact value's largest coordinate and `magnitude`
 // (the size of such a value on this curve: an ulp of 0 would make any error infinite).
 template <int D>
 double ulps_between(const Vec<D>& a, const Vec<D>& exact, double magnitude) {
-  double largest = magnitude;
-  for (int j = 0; j < D; ++j) largest = std::max(largest, std::fabs(exact[j]));
+  const double largest = std::max(magnitude, max_abs(exact));
   const double ulp = std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest;
-  return norm_of<D>(a - exact) / ulp;
+  return norm(a - exact) / ulp;
 }
 
 // from_occt(to_occt(c)) holds c's degree, poles, weights and the knots of its domain bit for
@@ -120,8 +112,7 @@ CurveResult check_curve(const std::string& name, const Curve& c, const VerifyOpt
   // size, or a quarter of the largest coordinate when that is larger (1e-14 of it is then
   // about 11 ulps); derivatives do not depend on where the curve lies.
   double largest = 0;
-  for (const auto& P : c.poles())
-    for (int j = 0; j < D; ++j) largest = std::max(largest, std::fabs(P[j]));
+  for (const auto& P : c.poles()) largest = std::max(largest, max_abs(P));
   const double point_size = std::max(size, largest / 4);
   std::optional<occt::OcctEvaluator<D>> peer;
   try {
@@ -160,10 +151,10 @@ CurveResult check_curve(const std::string& name, const Curve& c, const VerifyOpt
       for (int k = 0; k < orders; ++k) {
         if (k > 0) scale *= h / std::max(1, c.degree() - k + 1);
         const auto K = static_cast<std::size_t>(k);
-        const double magnitude = (k == 0 ? point_size : size) / scale, e = norm_of<D>(kernel[K] - exact[K]);
+        const double magnitude = (k == 0 ? point_size : size) / scale, e = norm(kernel[K] - exact[K]);
         r.kernel[k].update(e, e / magnitude, ulps_between<D>(kernel[K], exact[K], magnitude));
         if (peer) {
-          const double f = norm_of<D>(other[K] - exact[K]);
+          const double f = norm(other[K] - exact[K]);
           r.occt[k].update(f, f / magnitude, ulps_between<D>(other[K], exact[K], magnitude));
         }
       }
