@@ -148,26 +148,34 @@ std::vector<std::string> step_segment_names(const Handle(Standard_Transient)& en
 
 std::vector<std::string> no_segment_names(const Handle(Standard_Transient)&) { return {}; }
 
-// Every edge and wire the transfer made, by the entity it came from.
-template <class Name, class SegmentNames>
-void collect_names(XSControl_Reader& reader, Name name_of, SegmentNames segment_names, ReadShape& out) {
+// Each entity the transfer mapped to a shape, with that shape.
+template <class F>
+void for_each_result(XSControl_Reader& reader, F f) {
   const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
   if (process.IsNull()) return;
   for (Standard_Integer i = 1; i <= process->NbMapped(); ++i) {
     const Handle(Transfer_Binder) binder = process->MapItem(i);
     if (binder.IsNull() || !binder->HasResult()) continue;
     const TopoDS_Shape s = TransferBRep::ShapeResult(binder);
-    if (s.IsNull() || (s.ShapeType() != TopAbs_EDGE && s.ShapeType() != TopAbs_WIRE) || out.names.IsBound(s)) continue;
-    const std::string name = name_of(process->Mapped(i));
+    if (!s.IsNull()) f(process->Mapped(i), s);
+  }
+}
+
+// Every edge and wire the transfer made, by the entity it came from.
+template <class Name, class SegmentNames>
+void collect_names(XSControl_Reader& reader, Name name_of, SegmentNames segment_names, ReadShape& out) {
+  for_each_result(reader, [&](const Handle(Standard_Transient)& entity, const TopoDS_Shape& s) {
+    if ((s.ShapeType() != TopAbs_EDGE && s.ShapeType() != TopAbs_WIRE) || out.names.IsBound(s)) return;
+    const std::string name = name_of(entity);
     if (!name.empty()) out.names.Bind(s, name);
-    if (s.ShapeType() != TopAbs_WIRE) continue;
-    const auto names = segment_names(process->Mapped(i));
+    if (s.ShapeType() != TopAbs_WIRE) return;
+    const auto names = segment_names(entity);
     std::vector<TopoDS_Shape> edges;
     for (TopoDS_Iterator it(s); it.More(); it.Next()) edges.push_back(it.Value());
-    if (names.size() != edges.size()) continue;  // the translation split or merged segments
+    if (names.size() != edges.size()) return;  // the translation split or merged segments
     for (std::size_t k = 0; k < edges.size(); ++k)
       if (!names[k].empty() && !out.names.IsBound(edges[k])) out.names.Bind(edges[k], names[k]);
-  }
+  });
 }
 
 // The curve an IGES B-spline entity holds, as written: its flat knots, poles and weights
@@ -195,19 +203,14 @@ std::optional<BSpline<3>> written_bspline(const Handle(IGESGeom_BSplineCurve)& e
 }
 
 void collect_written_curves(XSControl_Reader& reader, ReadShape& out) {
-  const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
-  if (process.IsNull()) return;
-  for (Standard_Integer i = 1; i <= process->NbMapped(); ++i) {
-    const auto entity = Handle(IGESGeom_BSplineCurve)::DownCast(process->Mapped(i));
-    const Handle(Transfer_Binder) binder = process->MapItem(i);
-    if (entity.IsNull() || binder.IsNull() || !binder->HasResult()) continue;
-    const TopoDS_Shape s = TransferBRep::ShapeResult(binder);
-    if (s.IsNull() || s.ShapeType() != TopAbs_EDGE || out.written_curve.IsBound(s)) continue;
-    if (auto c = written_bspline(entity)) {
+  for_each_result(reader, [&](const Handle(Standard_Transient)& entity, const TopoDS_Shape& s) {
+    const auto curve = Handle(IGESGeom_BSplineCurve)::DownCast(entity);
+    if (curve.IsNull() || s.ShapeType() != TopAbs_EDGE || out.written_curve.IsBound(s)) return;
+    if (auto c = written_bspline(curve)) {
       out.written_curve.Bind(s, static_cast<int>(out.written_curves.size()));
       out.written_curves.push_back(std::move(*c));
     }
-  }
+  });
 }
 
 // OCCT's own words on a failed read are in the messages read_model collects around it.
