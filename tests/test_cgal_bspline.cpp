@@ -164,18 +164,17 @@ BOOST_AUTO_TEST_CASE(equals_exact_bezier_rational) {
   check_bezier_equivalence<3>(true);
 }
 
-// The kernel against the exact reference. Units (u = DBL_EPSILON, size = max |pole|,
-// ratio = max w / min w, h = the length of the span evaluated): points in ulps of
-// size * ratio; derivative j in ulps of size * ratio^(j+1) * 2^j p (p-1)...(p-j+1) / h^j,
-// the size the j-th derivative's terms can reach (every knot difference in the span's
-// basis functions covers the span, so none is shorter than h). Bounds: points within
-// 8 p ulps (The NURBS Book A2.3's triangle has p levels of a few roundings each, the sum
-// over p + 1 poles adds p more; the rational quotient doubles it), derivatives within
-// 4 p ulps of their generous unit (seen: under 6 ulps for points, under 1.2 for d1..d3).
+// The kernel against the exact reference. BSpline::derivatives works in double-double
+// arithmetic and rounds once, so each coordinate must be the exact one or its neighbour (a
+// value within the double-double error of a midpoint between two doubles may round either
+// way). Double-double's own error is about p^2 2^-104 of the terms' size (u = DBL_EPSILON,
+// size = max |pole|, ratio = max w / min w, h = the span's length; derivative j's terms
+// reach size ratio^(j+1) 2^j p (p-1)...(p-j+1) / h^j): 1e-9 of an ulp of that size is added
+// for coordinates that cancel to far below it. Reported: the worst error in ulps of the exact
+// coordinate, and how many coordinates are not the exact one.
 struct Worst {
   double ulps[max_order + 1] = {0, 0, 0, 0};
-  double vs_bound = 0;
-  int evaluations = 0;
+  int evaluations = 0, not_exact = 0;
 };
 
 template <int D>
@@ -195,11 +194,13 @@ void measure_kernel(std::mt19937& rng, bool rational, bool periodic, Worst& wors
           double unit = castel::test::pole_size(s) * ratio * DBL_EPSILON;
           for (int j = 0; j <= max_order; ++j) {
             if (j > 0) unit *= 2.0 * std::max(p - j + 1, 1) * ratio / h;
-            const double e = castel::max_abs(kernel[static_cast<std::size_t>(j)] -
-                                              exact[static_cast<std::size_t>(j)]) / unit;
-            const double bound = (j == 0 ? 8.0 : 4.0) * p * (rational ? 2.0 : 1.0);
-            worst.ulps[j] = std::max(worst.ulps[j], e);
-            worst.vs_bound = std::max(worst.vs_bound, e / bound);
+            for (int i = 0; i < D; ++i) {
+              const double e = exact[static_cast<std::size_t>(j)][i];
+              const double k = kernel[static_cast<std::size_t>(j)][i];
+              const double ulp = std::max(std::nextafter(std::fabs(e), HUGE_VAL) - std::fabs(e), 1e-9 * unit);
+              worst.ulps[j] = std::max(worst.ulps[j], std::fabs(k - e) / ulp);
+              if (k != e) ++worst.not_exact;
+            }
           }
           ++worst.evaluations;
         }
@@ -217,10 +218,10 @@ void check_kernel(bool rational) {
   os << D << "D " << (rational ? "rational" : "polynomial") << ", " << w.evaluations
      << " evaluations, degrees 1.." << max_degree << ": worst d0 " << w.ulps[0] << ", d1 "
      << w.ulps[1] << ", d2 " << w.ulps[2] << ", d3 " << w.ulps[3]
-     << " ulps; worst = " << w.vs_bound << " of its bound";
+     << " ulps; " << w.not_exact << " coordinates not the exact one";
   BOOST_TEST_MESSAGE(os.str());
   BOOST_TEST(w.evaluations > 0);
-  BOOST_TEST(w.vs_bound <= 1.0);
+  for (double u : w.ulps) BOOST_TEST(u <= 1.0);
 }
 
 BOOST_AUTO_TEST_CASE(kernel_within_bound_polynomial) {
@@ -385,6 +386,6 @@ BOOST_AUTO_TEST_CASE(degree_25_with_30_spans) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   BOOST_TEST_MESSAGE("degree 25, 30 spans, rational 3D: 100 exact evaluations to order 3 in "
-                     << seconds << " s; kernel point within " << worst << " ulps");
-  BOOST_TEST(worst <= 8.0 * p * 2.0);
+                     << seconds << " s; kernel point within " << worst << " ulps of the size");
+  BOOST_TEST(worst <= 1.0);  // one rounding of each coordinate
 }

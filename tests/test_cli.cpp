@@ -432,24 +432,23 @@ BOOST_AUTO_TEST_CASE(bad_cad_files_exit_2) {
 // castel verify: the kernel and OCCT against exact arithmetic. Random curves pass; a kernel
 // result moved on purpose (--perturb, hidden) is caught: exit 1 and the check named.
 BOOST_AUTO_TEST_CASE(verify_passes_and_catches_a_perturbed_kernel) {
-  // 40 random curves: the kernel within its limits of exact arithmetic, and the OCCT round
-  // trip; the curve-by-curve comparison with OCCT is reported (one cubic's D2 of seed 1 is
-  // 7.9e-15 of its size off where OCCT's is 1.6e-15: a known defect for 4/10).
+  // 40 random curves pass every check: the kernel within its limits of exact arithmetic and
+  // no further from it than OCCT, the OCCT round trip, CGAL's own Bézier points.
   const Run r = cli("verify --random 40 --seed 1 --format json");
+  BOOST_TEST(r.code == 0, r.out + r.err);
   const auto j = nlohmann::json::parse(r.out);
   BOOST_TEST(j["curves"] == 40);
+  BOOST_TEST(j["ok"] == true);
   auto check = [](const nlohmann::json& doc, const std::string& what) {
     for (const auto& c : doc["checks"])
       if (c["what"] == what) return c;
     return nlohmann::json();
   };
-  for (const std::string what : {"kernel D0 vs exact, degree <= 7", "kernel D0 vs exact, degree > 7",
-                                 "kernel D1 vs exact", "kernel D2 vs exact", "OCCT round trip bit for bit (curves)",
-                                 "kernel D0 no further from exact than OCCT (curves)"}) {
-    BOOST_TEST(check(j, what)["ok"] == true, what << ": " << check(j, what).dump());
-    BOOST_TEST(check(j, what)["n"].get<int>() > 0, what);
+  for (const auto& c : j["checks"]) {
+    BOOST_TEST(c["ok"] == true, c.dump());
+    BOOST_TEST(c["n"].get<int>() > 0, c.dump());
   }
-  BOOST_TEST(r.code == (j["ok"] == true ? 0 : 1));
+  BOOST_TEST(j["checks"].size() == 12u);
   // Moved by 1e-10 of the size, the kernel's points fail their checks: exit 1.
   const Run bad = cli("verify --random 40 --seed 1 --perturb 1e-10 --format json");
   BOOST_TEST(bad.code == 1, bad.err);

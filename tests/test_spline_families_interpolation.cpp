@@ -241,8 +241,10 @@ BOOST_AUTO_TEST_CASE(very_uneven_params_solve_or_fail_by_name) {
       BOOST_TEST(size > 1e8);  // the steep start the gap forces
       check_interpolates(c, points, params, 1e-14 * size);  // rounding of poles that large
       if (end == EndCondition::natural) {
-        BOOST_TEST(castel::max_abs(c.derivatives(params.front(), 2)[2]) <= 1e-12);
-        BOOST_TEST(castel::max_abs(c.derivatives(params.back(), 2)[2]) <= 1e-12);
+        // C'' = 0 to the rounding of the poles: an ulp of a pole over the span's length
+        // squared (1e-20 at the start) is the second derivative that rounding can leave.
+        BOOST_TEST(castel::max_abs(c.derivatives(params.front(), 2)[2]) <= 1e-14 * size / (1e-10 * 1e-10));
+        BOOST_TEST(castel::max_abs(c.derivatives(params.back(), 2)[2]) <= 1e-14 * size);
       }
     }
   }

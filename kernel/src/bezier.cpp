@@ -1,8 +1,10 @@
 #include "castel/bezier.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "castel/compensated_de_boor.hpp"
 #include "castel/error.hpp"
 #include "castel/validation.hpp"
 #include "castel/rational.hpp"
@@ -37,32 +39,11 @@ std::vector<double> bernstein_basis(int n, double t) {
 
 namespace {
 
-// In-place de Casteljau on points q[0..m], `steps` levels: q[0..m-steps] holds the result.
-template <class P>
-void de_casteljau_steps(std::vector<P>& q, int steps, double t) {
-  const int m = static_cast<int>(q.size()) - 1;
-  for (int r = 1; r <= steps; ++r)
-    for (int i = 0; i <= m - r; ++i) q[i] = lerp(q[i], q[i + 1], t);
-}
-
-// d[0..k] of the polynomial Bézier with poles q (any point type).
-template <class P>
-std::vector<P> polynomial_derivatives(std::vector<P> q, int k, double t) {
-  const int n = static_cast<int>(q.size()) - 1;
-  std::vector<P> d(static_cast<std::size_t>(k) + 1, P{});
-  const int kk = std::min(k, n);
-  // Down to level n - kk: kk + 1 points left, whose differences give the derivatives.
-  de_casteljau_steps(q, n - kk, t);
-  q.resize(static_cast<std::size_t>(kk) + 1);
-  double falling = 1.0;  // n (n-1) ... (n-j+1)
-  for (int j = 0; j <= kk; ++j) {
-    std::vector<P> r(q.begin(), q.begin() + (kk - j + 1));
-    de_casteljau_steps(r, kk - j, t);
-    d[j] = falling * r[0];
-    falling *= (n - j);
-    for (int i = 0; i < kk - j; ++i) q[i] = q[i + 1] - q[i];  // forward difference
-  }
-  return d;
+// p zeros and p ones: the knots of a Bézier piece of degree p over [0, 1].
+std::vector<double> bezier_knots(int p) {
+  std::vector<double> u(2 * static_cast<std::size_t>(p), 1.0);
+  std::fill(u.begin(), u.begin() + p, 0.0);
+  return u;
 }
 
 }  // namespace
@@ -94,17 +75,7 @@ Bezier<D> Bezier<D>::from_homogeneous(const std::vector<Vec<D + 1>>& h) {
 
 template <int D>
 Vec<D> Bezier<D>::evaluate(double t, Extrapolation policy) const {
-  t = apply_extrapolation(t, 0.0, 1.0, policy);
-  if (t == 0.0) return poles_.front();  // end point interpolation, exactly
-  if (t == 1.0) return poles_.back();
-  if (!is_rational()) {
-    std::vector<Vec<D>> q = poles_;
-    de_casteljau_steps(q, degree(), t);
-    return q[0];
-  }
-  std::vector<Vec<D + 1>> q = homogeneous();
-  de_casteljau_steps(q, degree(), t);
-  return project<D>(q[0]);
+  return derivatives(t, 0, policy)[0];
 }
 
 namespace {
@@ -145,8 +116,7 @@ template <int D>
 std::vector<Vec<D>> Bezier<D>::derivatives(double t, int k, Extrapolation policy) const {
   if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
   t = apply_extrapolation(t, 0.0, 1.0, policy);
-  if (!is_rational()) return polynomial_derivatives(poles_, k, t);
-  return rational_derivatives<D>(polynomial_derivatives(homogeneous(), k, t));
+  return compensated_derivatives<D>(degree(), bezier_knots(degree()), poles_, weights_, t, k);
 }
 
 template <int D>

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 
+#include "castel/compensated_de_boor.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
 #include "castel/validation.hpp"
-#include "castel/rational.hpp"
 
 namespace castel {
 
@@ -215,36 +216,11 @@ std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation polic
   if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
   t = parameter(t, policy);
   const int span = find_span(t, side);
-  const auto basis = basis_function_derivatives(span, t, degree_, k, knots_);
-  const std::size_t first = static_cast<std::size_t>(span - degree_);
-  const auto K = static_cast<std::size_t>(k);
-  // Summed about the span's first pole, in each coordinate where that is exact (every pole
-  // within a factor 2 of it: Sterbenz's lemma): the same curve (the basis sums to 1, its
-  // derivatives to 0), but the rounding scales with the span's size, not with the curve's
-  // distance from the origin, so a small curve far out keeps its derivatives' digits.
-  Vec<D> origin = poles_[first];
-  for (int j = 0; j < D; ++j)
-    for (std::size_t r = 1; r <= static_cast<std::size_t>(degree_); ++r) {
-      const double o = origin[j], x = poles_[first + r][j];
-      if (!(o > 0 ? x >= 0.5 * o && x <= 2 * o : x <= 0.5 * o && x >= 2 * o)) {
-        origin[j] = 0;
-        break;
-      }
-    }
-  std::vector<Vec<D>> d(K + 1);
-  if (!is_rational()) {
-    for (std::size_t j = 0; j <= K; ++j)
-      for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
-        d[j] += basis[j][r] * (poles_[first + r] - origin);
-  } else {
-    std::vector<Vec<D + 1>> h(K + 1);
-    for (std::size_t j = 0; j <= K; ++j)
-      for (std::size_t r = 0; r <= static_cast<std::size_t>(degree_); ++r)
-        h[j] += basis[j][r] * lift<D>(poles_[first + r] - origin, weights_[first + r]);
-    d = rational_derivatives<D>(h);
-  }
-  d[0] += origin;
-  return d;
+  const auto P = static_cast<std::size_t>(degree_);
+  const auto first = static_cast<std::size_t>(span) - P;
+  return compensated_derivatives<D>(
+      degree_, std::span(knots_).subspan(first + 1, 2 * P), std::span(poles_).subspan(first, P + 1),
+      is_rational() ? std::span(weights_).subspan(first, P + 1) : std::span<const double>(), t, k);
 }
 
 template <int D>

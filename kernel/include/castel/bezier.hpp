@@ -35,16 +35,18 @@ class Bezier {
   std::vector<Vec<D + 1>> homogeneous() const;
   static Bezier from_homogeneous(const std::vector<Vec<D + 1>>& h);
 
-  /// C(t) by de Casteljau's algorithm (on homogeneous points when rational).
+  /// C(t) by de Casteljau's algorithm (on homogeneous points when rational), in
+  /// double-double arithmetic and rounded once (compensated_de_boor.hpp): within about half an
+  /// ulp of each coordinate.
   Vec<D> evaluate(double t, Extrapolation policy = Extrapolation::error) const;
 
   /// C(t) as the Bernstein sum in Horner-like form (nested multiplication in s = t/(1-t),
   /// or in (1-t)/t past t = 1/2): O(n) against de Casteljau's O(n^2), kept to cross-check it.
   Vec<D> evaluate_bernstein(double t, Extrapolation policy = Extrapolation::error) const;
 
-  /// The point and the first k derivatives, d[0] .. d[k]. Polynomial: de Casteljau down to
-  /// level n - k, then forward differences (they commute with de Casteljau's steps).
-  /// Rational: the same on (w P, w), then The NURBS Book eq. 4.8 (A4.2).
+  /// The point and the first k derivatives, d[0] .. d[k]: de Casteljau on the forward
+  /// differences of the poles, on (w P, w) then The NURBS Book eq. 4.8 when rational, all in
+  /// double-double arithmetic and each coordinate rounded once (compensated_de_boor.hpp).
   std::vector<Vec<D>> derivatives(double t, int k,
                                   Extrapolation policy = Extrapolation::error) const;
 

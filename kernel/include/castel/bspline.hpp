@@ -55,7 +55,9 @@ class BSpline {
                   Side side = Side::right) const;
 
   /// The point and the first k derivatives; at a knot, the one-sided limits from `side`.
-  /// Basis function derivatives by The NURBS Book A2.3, rational by A4.2.
+  /// de Boor on Böhm's derivative poles and the quotient rule (A4.2) in double-double
+  /// arithmetic, each coordinate rounded once (compensated_de_boor.hpp): within about half an
+  /// ulp of each coordinate of the exact value of the curve the doubles describe.
   std::vector<Vec<D>> derivatives(double t, int k, Extrapolation policy = Extrapolation::error,
                                   Side side = Side::right) const;
 

@@ -57,7 +57,25 @@ struct CurveResult {
   Error3 kernel[orders], occt[orders];
   bool occt_compared = false;
   bool round_trip = true;  // from_occt(to_occt(c)) bit for bit
+  // Planar polynomial Bézier curves (a B-spline with one span over [0, 1] is one): the exact
+  // reference against CGAL's own algorithm, Arr_Bezier_curve_traits_2, at every sample.
+  std::size_t arrangement_samples = 0, arrangement_differ = 0;
 };
+
+// The curve as a Bézier curve on [0, 1] with the same poles, when it is one.
+template <int D>
+std::optional<Bezier<D>> as_bezier(const Bezier<D>& c) {
+  return c;
+}
+template <int D>
+std::optional<Bezier<D>> as_bezier(const BSpline<D>& c) {
+  const auto& u = c.knots();
+  const auto p = static_cast<std::size_t>(c.degree());
+  if (c.pole_count() != c.degree() + 1 || c.is_periodic() || u.front() != 0.0 || u[p] != 0.0 ||
+      u[p + 1] != 1.0 || u.back() != 1.0)
+    return std::nullopt;
+  return Bezier<D>(c.poles(), c.weights());
+}
 
 // |a - exact| in ulps of the larger of the exact value's largest coordinate and `magnitude`
 // (the size of such a value on this curve: an ulp of 0 would make any error infinite).
@@ -133,6 +151,9 @@ CurveResult check_curve(const std::string& name, const Curve& c, const VerifyOpt
   } else {
     spans.push_back({0.0, 1.0});
   }
+  std::optional<Bezier<2>> planar;
+  if constexpr (D == 2)
+    if (!c.is_rational()) planar = as_bezier(c);
   for (const auto& [a, b] : spans) {
     const double h = b - a;
     for (const auto& [t, side] : span_samples(a, b)) {
@@ -157,6 +178,10 @@ CurveResult check_curve(const std::string& name, const Curve& c, const VerifyOpt
           const double f = norm(other[K] - exact[K]);
           r.occt[k].update(f, f / magnitude, ulps_between<D>(other[K], exact[K], magnitude));
         }
+      }
+      if (planar) {
+        ++r.arrangement_samples;
+        if (!(cgal::cgal_arrangement_point(*planar, t) == cgal::exact_point(*planar, t))) ++r.arrangement_differ;
       }
       ++r.samples;
     }
@@ -276,6 +301,15 @@ std::vector<Check> summarize(const std::vector<CurveResult>& results) {
       }
     }
   checks.push_back(trip);
+  Check arrangement{"exact = CGAL Arr_Bezier_curve_traits_2 (planar points)", 0, 0, 0, 0, 0.0,
+                    true, {}};  // max_abs counts the points that differ
+  for (const auto& r : results) {
+    arrangement.n += r.arrangement_samples;
+    arrangement.max_abs += static_cast<double>(r.arrangement_differ);
+    if (r.arrangement_differ > 0 && arrangement.worst.empty()) arrangement.worst = r.name;
+  }
+  arrangement.ok = arrangement.max_abs == 0;
+  checks.push_back(arrangement);
   return checks;
 }
 
