@@ -72,7 +72,7 @@ constexpr double limit = 1e-12;
 using LongVec = std::array<long double, 4>;  // (w x, w y, w z, w)
 
 // C, C', C'', C''' at t on castel's flat span s (u_s <= t <= u_s+1), in long double, by a
-// route independent of BSpline::derivatives (which sums basis function derivatives, A2.3).
+// route independent of OCCT (BSpline::derivatives takes the same one in double-double).
 std::array<std::array<long double, 3>, 4> long_double_derivatives(const BSpline<3>& c, double t, int s) {
   const int p = c.degree();
   const auto& u = c.knots();

@@ -1,7 +1,7 @@
 #include "castel/bezier.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "castel/compensated_de_boor.hpp"
@@ -37,16 +37,6 @@ std::vector<double> bernstein_basis(int n, double t) {
   return b;
 }
 
-namespace {
-
-// p zeros and p ones: the knots of a Bézier piece of degree p over [0, 1].
-std::vector<double> bezier_knots(int p) {
-  std::vector<double> u(2 * static_cast<std::size_t>(p), 1.0);
-  std::fill(u.begin(), u.begin() + p, 0.0);
-  return u;
-}
-
-}  // namespace
 
 template <int D>
 Bezier<D>::Bezier(std::vector<Vec<D>> poles, std::vector<double> weights)
@@ -75,7 +65,10 @@ Bezier<D> Bezier<D>::from_homogeneous(const std::vector<Vec<D + 1>>& h) {
 
 template <int D>
 Vec<D> Bezier<D>::evaluate(double t, Extrapolation policy) const {
-  return derivatives(t, 0, policy)[0];
+  t = apply_extrapolation(t, 0.0, 1.0, policy);
+  Vec<D> point;
+  compensated_bezier_derivatives<D>(poles_, weights_, t, std::span(&point, 1));
+  return point;
 }
 
 namespace {
@@ -116,7 +109,9 @@ template <int D>
 std::vector<Vec<D>> Bezier<D>::derivatives(double t, int k, Extrapolation policy) const {
   if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
   t = apply_extrapolation(t, 0.0, 1.0, policy);
-  return compensated_derivatives<D>(degree(), bezier_knots(degree()), poles_, weights_, t, k);
+  std::vector<Vec<D>> d(static_cast<std::size_t>(k) + 1);
+  compensated_bezier_derivatives<D>(poles_, weights_, t, d);
+  return d;
 }
 
 template <int D>

@@ -210,22 +210,33 @@ double BSpline<D>::parameter(double t, Extrapolation policy) const {
   return policy == Extrapolation::clamp ? std::clamp(t, dom.first, dom.last) : wrap(t);
 }
 
+// out[0..k] at t: the span's piece by compensated de Boor.
 template <int D>
-std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation policy,
-                                            Side side) const {
-  if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
+void BSpline<D>::derivatives_into(double t, Extrapolation policy, Side side,
+                                  std::span<Vec<D>> out) const {
   t = parameter(t, policy);
   const int span = find_span(t, side);
   const auto P = static_cast<std::size_t>(degree_);
   const auto first = static_cast<std::size_t>(span) - P;
-  return compensated_derivatives<D>(
+  compensated_derivatives<D>(
       degree_, std::span(knots_).subspan(first + 1, 2 * P), std::span(poles_).subspan(first, P + 1),
-      is_rational() ? std::span(weights_).subspan(first, P + 1) : std::span<const double>(), t, k);
+      is_rational() ? std::span(weights_).subspan(first, P + 1) : std::span<const double>(), t, out);
+}
+
+template <int D>
+std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation policy,
+                                            Side side) const {
+  if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
+  std::vector<Vec<D>> d(static_cast<std::size_t>(k) + 1);
+  derivatives_into(t, policy, side, d);
+  return d;
 }
 
 template <int D>
 Vec<D> BSpline<D>::evaluate(double t, Extrapolation policy, Side side) const {
-  return derivatives(t, 0, policy, side)[0];
+  Vec<D> point;
+  derivatives_into(t, policy, side, std::span(&point, 1));
+  return point;
 }
 
 template <int D>

@@ -11,92 +11,167 @@ namespace castel {
 
 namespace {
 
+// A value carried with its rounding error, v + e (Graillat, Langlois and Louvet 2009,
+// "Algorithms for accurate, validated and fast polynomial evaluation": the compensated de
+// Casteljau scheme): every step computes its own error exactly with TwoSum and TwoProd and
+// the errors are propagated through the same affine steps in plain arithmetic, a second-order
+// term. The sum v + e is then as accurate as a computation in twice the precision.
 template <int M>
-using DDVec = std::array<DoubleDouble, M>;
+struct Node {
+  std::array<double, M> v, e;  // left uninitialised in Scratch: every use assigns first
+};
 
-// d[0..k] of the polynomial piece with (homogeneous) poles q: for each order j, de Boor of
-// degree p - j on the j-th derivative poles, whose knots are u[j .. 2p-1-j].
+// n items on the stack for the degrees CAD uses, on the heap beyond.
+template <class T>
+class Scratch {
+ public:
+  explicit Scratch(std::size_t n) {
+    if (n > small_.size()) big_.resize(n);
+    data_ = n > small_.size() ? big_.data() : small_.data();
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  T& operator[](std::size_t i) { return data_[i]; }
+
+ private:
+  std::array<T, 26> small_;  // degree 25, OCCT's largest
+  std::vector<T> big_;
+  T* data_;
+};
+
+// x / y for y = b - a, to double-double: the quotient and its remainder's correction.
+DoubleDouble ratio(DoubleDouble x, double b, double a) {
+  const DoubleDouble y = dd::two_sum(b, -a);
+  const double q = x.hi / y.hi;
+  const DoubleDouble qy = dd::two_product(q, y.hi);
+  const double r = (x.hi - qy.hi) - qy.lo;  // x.hi - q y.hi, exact
+  return {q, (r + x.lo - q * y.lo) / y.hi};
+}
+
+// a <- b + alpha (a - b), a de Boor step.
 template <int M>
-std::vector<DDVec<M>> piece_derivatives(int p, std::span<const double> u, std::vector<DDVec<M>> q,
-                                        double t, int k) {
-  std::vector<DDVec<M>> d(static_cast<std::size_t>(k) + 1);  // zero above the degree
-  std::vector<DDVec<M>> r;
+void affine_step(Node<M>& a, const Node<M>& b, const DoubleDouble& alpha) {
+  for (int c = 0; c < M; ++c) {
+    const DoubleDouble d = dd::two_sum(a.v[c], -b.v[c]);
+    const DoubleDouble m = dd::two_product(alpha.hi, d.hi);
+    const DoubleDouble s = dd::two_sum(b.v[c], m.hi);
+    a.e[c] = b.e[c] + alpha.hi * (a.e[c] - b.e[c] + d.lo) + alpha.lo * d.hi + m.lo + s.lo;
+    a.v[c] = s.hi;
+  }
+}
+
+// a <- f (b - a), a step of Böhm's differences.
+template <int M>
+void difference_step(Node<M>& a, const Node<M>& b, const DoubleDouble& f) {
+  for (int c = 0; c < M; ++c) {
+    const DoubleDouble d = dd::two_sum(b.v[c], -a.v[c]);
+    const DoubleDouble m = dd::two_product(f.hi, d.hi);
+    a.e[c] = f.hi * (b.e[c] - a.e[c] + d.lo) + f.lo * d.hi + m.lo;
+    a.v[c] = m.hi;
+  }
+}
+
+// h[0..k] of the piece with poles q[0..p]: for each order j, de Boor of degree p - j on the
+// j-th derivative poles, whose knots are u[j .. 2p-1-j]; orders above p are 0.
+// bezier: the knots are p zeros and p ones, every alpha is t.
+template <int M>
+void piece_derivatives(int p, std::span<const double> u, bool bezier, Scratch<Node<M>>& q, double t,
+                       std::span<Node<M>> h) {
+  const int k = static_cast<int>(h.size()) - 1;
+  Scratch<Node<M>> r(static_cast<std::size_t>(p) + 1);
+  for (auto& x : h) x = Node<M>{{}, {}};
   for (int j = 0; j <= std::min(k, p); ++j) {
-    const int deg = p - j;  // q[0..deg] are the j-th derivative poles
-    r.assign(q.begin(), q.begin() + deg + 1);
-    // Knot m of the derivative piece's local knots is u[m + j]; level s, pole i from deg
-    // down to s: alpha = (t - v[i-1]) / (v[i+deg-s] - v[i-1]) (The NURBS Book A2.4 / §3.2).
+    const int deg = p - j;
+    for (int i = 0; i <= deg; ++i) r[static_cast<std::size_t>(i)] = q[static_cast<std::size_t>(i)];
+    // Knot m of the derivative piece is u[m + j]; level s, pole i from deg down to s:
+    // alpha = (t - v[i-1]) / (v[i+deg-s] - v[i-1]) (The NURBS Book §3.2).
     for (int s = 1; s <= deg; ++s)
       for (int i = deg; i >= s; --i) {
         const double left = u[static_cast<std::size_t>(i - 1 + j)];
         const double right = u[static_cast<std::size_t>(i + deg - s + j)];
-        const DoubleDouble alpha = dd::two_sum(t, -left) / dd::two_sum(right, -left);
-        auto& a = r[static_cast<std::size_t>(i)];
-        const auto& b = r[static_cast<std::size_t>(i - 1)];
-        for (int c = 0; c < M; ++c) a[c] = b[c] + alpha * (a[c] - b[c]);
+        affine_step(r[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i - 1)],
+                    bezier ? DoubleDouble(t) : ratio(dd::two_sum(t, -left), right, left));
       }
-    d[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(deg)];
+    h[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(deg)];
     if (j == std::min(k, p)) break;
     // Böhm: P^(j+1)_i = (p - j) (P^(j)_(i+1) - P^(j)_i) / (u_(i+p+1) - u_(i+j+1)), in local
     // indices u[i + p] - u[i + j]; the span lies inside every such interval, so none is 0.
-    for (int i = 0; i < deg; ++i) {
-      const DoubleDouble f = DoubleDouble(static_cast<double>(deg)) /
-                             dd::two_sum(u[static_cast<std::size_t>(i + p)],
-                                         -u[static_cast<std::size_t>(i + j)]);
-      auto& a = q[static_cast<std::size_t>(i)];
-      const auto& b = q[static_cast<std::size_t>(i + 1)];
-      for (int c = 0; c < M; ++c) a[c] = f * (b[c] - a[c]);
+    for (int i = 0; i < deg; ++i)
+      difference_step(q[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(i) + 1],
+                      ratio(DoubleDouble(static_cast<double>(deg)), u[static_cast<std::size_t>(i + p)],
+                            u[static_cast<std::size_t>(i + j)]));
+  }
+}
+
+template <int D>
+void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>> P,
+           std::span<const double> w, double t, std::span<Vec<D>> out) {
+  const auto n = static_cast<std::size_t>(p) + 1;
+  if (w.empty()) {
+    Scratch<Node<D>> q(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < D; ++c) q[i].v[c] = P[i][c], q[i].e[c] = 0;
+    Scratch<Node<D>> h(out.size());
+    piece_derivatives<D>(p, u, bezier, q, t, std::span(&h[0], out.size()));
+    for (std::size_t j = 0; j < out.size(); ++j)
+      for (int c = 0; c < D; ++c) out[j][c] = h[j].v[c] + h[j].e[c];
+    return;
+  }
+  Scratch<Node<D + 1>> q(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < D; ++c) {
+      const DoubleDouble wp = dd::two_product(w[i], P[i][c]);  // w P, exactly
+      q[i].v[c] = wp.hi;
+      q[i].e[c] = wp.lo;
+    }
+    q[i].v[D] = w[i];
+    q[i].e[D] = 0;
+  }
+  Scratch<Node<D + 1>> h(out.size());
+  piece_derivatives<D + 1>(p, u, bezier, q, t, std::span(&h[0], out.size()));
+  // C^(j) = (A^(j) - sum_{i=1..j} C(j,i) w^(i) C^(j-i)) / w (The NURBS Book eq. 4.8), in
+  // double-double from the compensated sums.
+  const auto dd_of = [&](std::size_t j, int c) { return dd::two_sum(h[j].v[c], h[j].e[c]); };
+  Scratch<std::array<DoubleDouble, D>> C(out.size());
+  const DoubleDouble w0 = dd_of(0, D);
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    std::array<DoubleDouble, D> v;
+    for (int c = 0; c < D; ++c) v[c] = dd_of(j, c);
+    for (std::size_t i = 1; i <= j; ++i) {
+      const DoubleDouble f = DoubleDouble(binomial(static_cast<int>(j), static_cast<int>(i))) * dd_of(i, D);
+      for (int c = 0; c < D; ++c) v[c] -= f * C[j - i][c];
+    }
+    for (int c = 0; c < D; ++c) {
+      C[j][c] = v[c] / w0;
+      out[j][c] = C[j][c].value();
     }
   }
-  return d;
 }
 
 }  // namespace
 
 template <int D>
-std::vector<Vec<D>> compensated_derivatives(int p, std::span<const double> u,
-                                            std::span<const Vec<D>> P,
-                                            std::span<const double> w, double t, int k) {
-  const auto n = static_cast<std::size_t>(p) + 1;
-  std::vector<Vec<D>> out(static_cast<std::size_t>(k) + 1);
-  if (w.empty()) {
-    std::vector<DDVec<D>> q(n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < D; ++c) q[i][c] = P[i][c];
-    const auto d = piece_derivatives<D>(p, u, std::move(q), t, k);
-    for (std::size_t j = 0; j < d.size(); ++j)
-      for (int c = 0; c < D; ++c) out[j][c] = d[j][c].value();
-    return out;
-  }
-  std::vector<DDVec<D + 1>> q(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < D; ++c) q[i][c] = dd::two_product(w[i], P[i][c]);  // w P, exactly
-    q[i][D] = w[i];
-  }
-  const auto h = piece_derivatives<D + 1>(p, u, std::move(q), t, k);
-  // C^(j) = (A^(j) - sum_{i=1..j} C(j,i) w^(i) C^(j-i)) / w (The NURBS Book eq. 4.8).
-  std::vector<DDVec<D>> C(h.size());
-  for (std::size_t j = 0; j < h.size(); ++j) {
-    DDVec<D> v;
-    for (int c = 0; c < D; ++c) v[c] = h[j][c];
-    for (std::size_t i = 1; i <= j; ++i) {
-      const DoubleDouble f =
-          DoubleDouble(binomial(static_cast<int>(j), static_cast<int>(i))) * h[i][D];
-      for (int c = 0; c < D; ++c) v[c] -= f * C[j - i][c];
-    }
-    for (int c = 0; c < D; ++c) {
-      C[j][c] = v[c] / h[0][D];
-      out[j][c] = C[j][c].value();
-    }
-  }
-  return out;
+void compensated_derivatives(int p, std::span<const double> u, std::span<const Vec<D>> P,
+                             std::span<const double> w, double t, std::span<Vec<D>> out) {
+  piece<D>(p, u, false, P, w, t, out);
 }
 
-template std::vector<Vec<2>> compensated_derivatives<2>(int, std::span<const double>,
-                                                        std::span<const Vec<2>>,
-                                                        std::span<const double>, double, int);
-template std::vector<Vec<3>> compensated_derivatives<3>(int, std::span<const double>,
-                                                        std::span<const Vec<3>>,
-                                                        std::span<const double>, double, int);
+template <int D>
+void compensated_bezier_derivatives(std::span<const Vec<D>> P, std::span<const double> w, double t,
+                                    std::span<Vec<D>> out) {
+  const int p = static_cast<int>(P.size()) - 1;
+  Scratch<double> u(2 * static_cast<std::size_t>(p));
+  for (int i = 0; i < 2 * p; ++i) u[static_cast<std::size_t>(i)] = i < p ? 0.0 : 1.0;
+  piece<D>(p, std::span<const double>(&u[0], 2 * static_cast<std::size_t>(p)), true, P, w, t, out);
+}
+
+template void compensated_derivatives<2>(int, std::span<const double>, std::span<const Vec<2>>,
+                                         std::span<const double>, double, std::span<Vec<2>>);
+template void compensated_derivatives<3>(int, std::span<const double>, std::span<const Vec<3>>,
+                                         std::span<const double>, double, std::span<Vec<3>>);
+template void compensated_bezier_derivatives<2>(std::span<const Vec<2>>, std::span<const double>, double,
+                                                std::span<Vec<2>>);
+template void compensated_bezier_derivatives<3>(std::span<const Vec<3>>, std::span<const double>, double,
+                                                std::span<Vec<3>>);
 
 }  // namespace castel

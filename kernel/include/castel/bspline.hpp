@@ -9,6 +9,7 @@
 // outside the period wrap around, with error they are refused, with clamp clamped.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "castel/curve.hpp"
@@ -65,6 +66,7 @@ class BSpline {
   std::vector<std::pair<double, int>> interior_knots() const;
 
  private:
+  void derivatives_into(double t, Extrapolation policy, Side side, std::span<Vec<D>> out) const;
   double wrap(double t) const;
 
   int degree_;

@@ -1,7 +1,7 @@
 // de Boor's algorithm (de Boor 1972, "On calculating with B-splines"; The NURBS Book §3.2):
 // the point of a B-spline by repeated convex combinations of its poles, the B-spline
-// counterpart of de Casteljau. BSpline::evaluate sums the basis functions instead (A2.2);
-// the two agree to rounding, and this one is the reference the tests compare it with.
+// counterpart of de Casteljau, in plain double. BSpline::evaluate runs the same triangle in
+// double-double arithmetic (compensated_de_boor.hpp); the two agree to this one's rounding.
 #pragma once
 
 #include "castel/bspline.hpp"

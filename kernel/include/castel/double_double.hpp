@@ -3,8 +3,9 @@
 // TwoSum (Knuth, TAOCP vol. 2, §4.2.2) and TwoProd by fused multiply-add; the sum, product
 // and quotient follow Joldes, Muller and Popescu 2017, "Tight and rigorous error bounds for
 // basic building blocks of double-word arithmetic" (ACM TOMS 44(2)): relative errors of a few
-// u^2, u = 2^-53 (3u^2 for the sum AccurateDWPlusDW, about 5u^2 for the product DWTimesDW3;
-// the quotient takes one correction step on the remainder, within about 15u^2).
+// u^2, u = 2^-53 (3u^2 for the sum, AccurateDWPlusDW;
+// the product drops x.lo y.lo, the quotient takes one correction step on the remainder:
+// within about 8u^2 and 15u^2).
 // Valid while no intermediate overflows or falls below 2^-969 (no underflow of lo).
 #pragma once
 
@@ -38,10 +39,19 @@ inline DoubleDouble fast_two_sum(double a, double b) {
   return {s, b - (s - a)};
 }
 
-/// a b = p + e exactly (fused multiply-add).
+/// a b = p + e exactly: one fused multiply-add where the target has it; elsewhere (the
+/// default x86-64 build, where std::fma is a library call) Dekker's product on Veltkamp's
+/// halves (Dekker 1971), exact while |a|, |b| < 2^995.
 inline DoubleDouble two_product(double a, double b) {
   const double p = a * b;
+#if defined(__FMA__) || defined(__aarch64__)
   return {p, std::fma(a, b, -p)};
+#else
+  constexpr double split = 134217729.0;  // 2^27 + 1
+  const double ca = split * a, cb = split * b;
+  const double ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+  return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+#endif
 }
 
 }  // namespace dd
@@ -57,8 +67,7 @@ inline DoubleDouble operator-(const DoubleDouble& x, const DoubleDouble& y) { re
 
 inline DoubleDouble operator*(const DoubleDouble& x, const DoubleDouble& y) {
   const DoubleDouble c = dd::two_product(x.hi, y.hi);
-  const double t = std::fma(x.lo, y.lo, x.hi * y.lo);
-  return dd::fast_two_sum(c.hi, c.lo + std::fma(x.lo, y.hi, t));
+  return dd::fast_two_sum(c.hi, c.lo + (x.hi * y.lo + x.lo * y.hi));
 }
 
 inline DoubleDouble operator/(const DoubleDouble& x, const DoubleDouble& y) {
