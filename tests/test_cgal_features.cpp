@@ -1,0 +1,322 @@
+#define BOOST_TEST_MODULE cgal_features
+#include <boost/test/unit_test.hpp>
+
+// castel::cgal's exact inflections and curvature extrema (exact polynomials, exact real roots
+// by CGAL's Algebraic_kernel_d_1, each root rounded once) on closed-form cases, and as the
+// yardstick for the kernel's finders (castel/curve_features.hpp) on random curves.
+
+#include <algorithm>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iomanip>
+#include <random>
+#include <vector>
+
+#include "castel/bezier.hpp"
+#include "castel/bspline.hpp"
+#include "castel/bspline_decomposition.hpp"
+#include "castel/cgal/exact_features.hpp"
+#include "castel/curve_features.hpp"
+#include "support.hpp"
+
+using castel::Bezier;
+using castel::BSpline;
+using castel::Vec2;
+using castel::cgal::exact_curvature_extrema;
+using castel::cgal::exact_inflections;
+
+namespace {
+
+using Params = std::vector<double>;
+
+/// A random B-spline of degree p: 1..4 non-empty spans, interior knots of multiplicity 1..p
+/// (C0 at p) or now and then p + 1 (a break), clamped or not; knot gaps in [1/4, 1] of a
+/// scale 2^[-3, 3] (multiples of 1/64 of it above degree 10, to keep the exact coefficients
+/// short); poles as test::random_scaled_bezier's, weights log-uniform in [1/4, 4].
+BSpline<2> random_bspline(std::mt19937& rng, int p, bool rational) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double scale = std::ldexp(1.0, static_cast<int>(rng() % 7) - 3);
+  const auto gap = [&] {
+    if (p > 10) return scale * static_cast<double>(16 + rng() % 49) / 64;
+    return scale * (0.25 + 0.75 * unit(rng));
+  };
+  const bool clamped = rng() % 2 == 0;
+  std::vector<double> knots{std::floor(8 * unit(rng)) - 4};
+  for (int i = 0; i < p; ++i) knots.push_back(clamped ? knots.back() : knots.back() + gap());
+  const int spans = 1 + static_cast<int>(rng() % 4);
+  for (int s = 1; s < spans; ++s) {
+    const double u = knots.back() + gap();
+    const int multiplicity = rng() % 8 == 0 ? p + 1 : 1 + static_cast<int>(rng() % static_cast<unsigned>(p));
+    knots.insert(knots.end(), static_cast<std::size_t>(multiplicity), u);
+  }
+  knots.push_back(knots.back() + gap());
+  for (int i = 0; i < p; ++i) knots.push_back(clamped ? knots.back() : knots.back() + gap());
+  const int n = static_cast<int>(knots.size()) - p - 1;
+  // The poles of one random Bézier curve of degree n - 1 (its box and centre), and its
+  // weights when rational.
+  const auto b = castel::test::random_scaled_bezier<2>(rng, n - 1, rational);
+  return BSpline<2>(p, std::move(knots), b.poles(), b.weights());
+}
+
+/// The largest distance between kernel and exact in units in the last place of the exact
+/// value; -1 when the counts differ.
+double ulps_apart(const Params& kernel, const Params& exact) {
+  if (kernel.size() != exact.size()) return -1;
+  double worst = 0;
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    const double ulp = std::nextafter(std::fabs(exact[i]), INFINITY) - std::fabs(exact[i]);
+    worst = std::max(worst, std::fabs(kernel[i] - exact[i]) / ulp);
+  }
+  return worst;
+}
+
+/// Same count, each within `tolerance` (the kernel's default: 1e-14 of the domain length).
+void check_agree(const Params& kernel, const Params& exact, double tolerance) {
+  BOOST_TEST_REQUIRE(kernel.size() == exact.size());
+  for (std::size_t i = 0; i < exact.size(); ++i)
+    BOOST_TEST(std::fabs(kernel[i] - exact[i]) <= tolerance,
+               std::setprecision(17) << "root " << i << " of " << exact.size() << ": kernel "
+               << kernel[i] << ", exact " << exact[i] << ", apart " << std::fabs(kernel[i] - exact[i]) / tolerance << " tolerances");
+}
+
+}  // namespace
+
+// The symmetric S (0,0) (1,1) (2,-1) (3,0): C(1 - u) = (3, 0) - C(u) rotated by pi, so
+// x'y'' - y'x'' is odd about u = 1/2: one inflection there, exactly.
+BOOST_AUTO_TEST_CASE(symmetric_s_inflection) {
+  const Bezier<2> s({Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, -1}}, Vec2{{3, 0}}});
+  BOOST_TEST(exact_inflections(s) == Params{0.5}, boost::test_tools::per_element());
+  BOOST_TEST(castel::inflections(s) == Params{0.5}, boost::test_tools::per_element());
+}
+
+// The parabola y = x^2 over x in [-1, 1]: poles (-1, 1) (0, -1) (1, 1). kappa is largest at
+// the vertex, u = 1/2, and monotone on each side; no inflection.
+BOOST_AUTO_TEST_CASE(parabola_vertex) {
+  const Bezier<2> parabola({Vec2{{-1, 1}}, Vec2{{0, -1}}, Vec2{{1, 1}}});
+  BOOST_TEST(exact_curvature_extrema(parabola) == Params{0.5}, boost::test_tools::per_element());
+  BOOST_TEST(exact_inflections(parabola).empty());
+}
+
+// (0,0) (1,2) (2,-1) (4,1): x'y'' - y'x'' = 18 (5u^2 + 8u - 5) (by hand or sympy), whose root
+// in (0, 1) is u = (sqrt(41) - 4) / 5 = 0.480624847486569737...: irrational, so the exact
+// answer is its nearest double, here the long double closed form rounded once (64-bit
+// significand: far from a rounding tie at 53 bits unless the root is within 2^-64 of one).
+BOOST_AUTO_TEST_CASE(irrational_inflection) {
+  const Bezier<2> c({Vec2{{0, 0}}, Vec2{{1, 2}}, Vec2{{2, -1}}, Vec2{{4, 1}}});
+  const long double root = (std::sqrt(41.0L) - 4.0L) / 5.0L;
+  const auto r = exact_inflections(c);
+  BOOST_TEST_REQUIRE(r.size() == 1u);
+  BOOST_TEST(r[0] == static_cast<double>(root));
+  BOOST_TEST(std::fabs(r[0] - 0.48062484748656973730) <= 1e-16);
+  check_agree(castel::inflections(c), r, 1e-14);
+}
+
+// The ordinary cusp (3t^2, t^3), t = 2u - 1 in [-1, 1]: poles (3,-1) (-1,1) (-1,-1) (3,1)
+// (blossoms of 3t^2 and t^3). x'y'' - y'x'' = 18t^2 keeps its sign: no inflection.
+// N = -648 t^3 (1 + t^2) changes sign at t = 0 (|kappa| -> inf): one extremum at u = 1/2.
+BOOST_AUTO_TEST_CASE(ordinary_cusp) {
+  const Bezier<2> cusp({Vec2{{3, -1}}, Vec2{{-1, 1}}, Vec2{{-1, -1}}, Vec2{{3, 1}}});
+  BOOST_TEST(exact_inflections(cusp).empty());
+  BOOST_TEST(exact_curvature_extrema(cusp) == Params{0.5}, boost::test_tools::per_element());
+  // The kernel: a triple root, its sign reliable to about eps^(1/3) (curve_features.hpp).
+  const auto r = castel::curvature_extrema(cusp);
+  BOOST_TEST_REQUIRE(r.size() == 1u);
+  BOOST_TEST(std::fabs(r[0] - 0.5) <= std::cbrt(DBL_EPSILON));
+}
+
+// A line with uneven pole spacing (speed not constant, kappa 0) and an exact circular arc:
+// poles (-1, 0) (0, 3/4) (1, 0) with weights 5 4 5, an isosceles control triangle with base
+// angle a, tan a = 3/4, and w1 / sqrt(w0 w2) = 4/5 = cos a (Farin, "Curves and Surfaces for
+// CAGD", the rational quadratic circle). Both polynomials vanish identically: no feature.
+BOOST_AUTO_TEST_CASE(line_and_circular_arc) {
+  const Bezier<2> line({Vec2{{0, 0}}, Vec2{{1, 2}}, Vec2{{1.5, 3}}, Vec2{{4, 8}}});
+  BOOST_TEST(exact_inflections(line).empty());
+  BOOST_TEST(exact_curvature_extrema(line).empty());
+  const Bezier<2> arc({Vec2{{-1, 0}}, Vec2{{0, 0.75}}, Vec2{{1, 0}}}, {5, 4, 5});
+  BOOST_TEST(exact_inflections(arc).empty());
+  BOOST_TEST(exact_curvature_extrema(arc).empty());
+  BOOST_TEST(castel::inflections(arc).empty());
+  BOOST_TEST(castel::curvature_extrema(arc).empty());
+  // A Bézier curve's ends are never reported, though the parabola's sign differs there
+  // from nothing: over x in [0, 1] its vertex is the start.
+  const Bezier<2> half({Vec2{{0, 0}}, Vec2{{0.5, 0}}, Vec2{{1, 1}}});
+  BOOST_TEST(exact_curvature_extrema(half).empty());
+}
+
+// A C1 quadratic B-spline turning right then left (curve_features' test): x'y'' - y'x'' is
+// -1 on [0, 1] and +1 on [1, 2], so the sign changes at the C1 knot 1 without a root. With a
+// straight piece in between, the change is reported where the straight part starts.
+BOOST_AUTO_TEST_CASE(sign_change_at_a_c1_knot) {
+  const BSpline<2> c1(2, {0, 0, 0, 1, 2, 2, 2},
+                      {Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, 0}}, Vec2{{3, 1}}});
+  BOOST_TEST(exact_inflections(c1) == Params{1.0}, boost::test_tools::per_element());
+  BOOST_TEST(castel::inflections(c1) == Params{1.0}, boost::test_tools::per_element());
+  for (double end_y : {-1.0, 1.0}) {
+    const std::vector<castel::BezierPiece<2>> pieces{
+        {Bezier<2>({Vec2{{-1, 1}}, Vec2{{-0.5, 0}}, Vec2{{0, 0}}}), 0, 1},
+        {Bezier<2>({Vec2{{0, 0}}, Vec2{{0.5, 0}}, Vec2{{1, 0}}}), 1, 2},
+        {Bezier<2>({Vec2{{1, 0}}, Vec2{{1.5, 0}}, Vec2{{2, end_y}}}), 2, 3}};
+    const auto r = exact_inflections(castel::from_bezier_pieces(pieces));
+    BOOST_TEST(r == (end_y < 0 ? Params{1.0} : Params{}), boost::test_tools::per_element());
+  }
+}
+
+// Degree 1 and zero-length curves have none; a periodic curve's seam counts as a knot
+// (curve_features' periodic test: the reflex vertex of the polygon at Q[1] puts the changes
+// at the seam 0 and at 1; rotated to Q[0], at 3 and at the seam 4, reported as 0).
+BOOST_AUTO_TEST_CASE(degenerate_and_periodic) {
+  const Bezier<2> segment({Vec2{{0, 0}}, Vec2{{1, 1}}});
+  BOOST_TEST(exact_inflections(segment).empty());
+  BOOST_TEST(exact_curvature_extrema(segment).empty());
+  const std::vector<Vec2> q{{{-1, -1}}, {{0.2, 0.6}}, {{1, 1}}, {{-1, 1}}};
+  const BSpline<2> polyline(1, {0, 0, 1, 2, 2}, {q[0], q[1], q[2]});
+  BOOST_TEST(exact_inflections(polyline).empty());
+  BOOST_TEST(exact_curvature_extrema(polyline).empty());
+  for (bool rational : {false, true}) {
+    const std::vector<double> w = rational ? std::vector<double>{1, 2, 3, 4} : std::vector<double>{};
+    const Bezier<2> point(std::vector<Vec2>(4, Vec2{{1.5, -2}}), w);
+    BOOST_TEST(exact_inflections(point).empty());
+    BOOST_TEST(exact_curvature_extrema(point).empty());
+    const BSpline<2> still(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, std::vector<Vec2>(5, Vec2{{7, 7}}));
+    BOOST_TEST(exact_inflections(still).empty());
+    BOOST_TEST(exact_curvature_extrema(still).empty());
+  }
+  const std::vector<double> knots{-2, -1, 0, 1, 2, 3, 4, 5, 6};
+  for (int shift : {0, 1}) {
+    std::vector<Vec2> poles;
+    for (int i = 0; i < 6; ++i) poles.push_back(q[static_cast<std::size_t>((i + shift) % 4)]);
+    const BSpline<2> c(2, knots, poles, {}, true);
+    const Params expected{0.0, shift == 0 ? 1.0 : 3.0};
+    BOOST_TEST(exact_inflections(c) == expected, boost::test_tools::per_element());
+    check_agree(castel::inflections(c), exact_inflections(c), 0.0);
+    check_agree(castel::curvature_extrema(c), exact_curvature_extrema(c), 4e-14);
+  }
+}
+
+// The kernel's finders against the exact ones on random curves (fixed seed), degrees 2..25,
+// polynomial and rational, Bézier and B-spline with multiple knots, computed once for the two
+// cases below.
+struct Comparison {
+  struct Pair {
+    Params kernel, exact;
+    double tolerance;  // the kernel's default, 1e-14 of the domain length
+    int degree;
+    const char* what;
+  };
+  std::vector<Pair> pairs;
+  std::vector<double> slowest_inflection, slowest_extremum;  // seconds, by degree
+};
+
+const Comparison& random_comparison() {
+  static const Comparison c = [] {
+    Comparison r;
+    r.slowest_inflection.assign(26, 0.0);
+    r.slowest_extremum.assign(26, 0.0);
+    std::mt19937 rng(20260510);
+    const auto seconds = [](auto start) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    for (int degree = 2; degree <= 25; ++degree) {
+      const auto D = static_cast<std::size_t>(degree);
+      for (int trial = 0; trial < 4; ++trial) {
+        const bool rational = trial % 2 == 1;
+        const auto compare = [&](const auto& curve, double length, const char* kind) {
+          auto start = std::chrono::steady_clock::now();
+          Params inflections = exact_inflections(curve);
+          r.slowest_inflection[D] = std::max(r.slowest_inflection[D], seconds(start));
+          start = std::chrono::steady_clock::now();
+          Params extrema = exact_curvature_extrema(curve);
+          r.slowest_extremum[D] = std::max(r.slowest_extremum[D], seconds(start));
+          r.pairs.push_back({castel::inflections(curve), std::move(inflections), 1e-14 * length,
+                             degree, kind});
+          r.pairs.push_back({castel::curvature_extrema(curve), std::move(extrema),
+                             1e-14 * length, degree, kind});
+        };
+        compare(castel::test::random_scaled_bezier<2>(rng, degree, rational), 1.0,
+                rational ? "rational Bezier" : "Bezier");
+        const BSpline<2> b = random_bspline(rng, degree, rational);
+        compare(b, b.domain().length(), rational ? "rational B-spline" : "B-spline");
+      }
+    }
+    return r;
+  }();
+  return c;
+}
+
+// Same count on every curve. The worst distance (in ulps and in tolerances) and the slowest
+// exact computation by degree are reported, not asserted.
+BOOST_AUTO_TEST_CASE(kernel_counts_match_exact) {
+  const Comparison& c = random_comparison();
+  int roots = 0;
+  std::vector<double> worst(26, 0.0);  // in tolerances, by degree
+  double worst_ulps = 0;
+  for (std::size_t k = 0; k < c.pairs.size(); ++k) {
+    const auto& p = c.pairs[k];
+    BOOST_TEST(p.kernel.size() == p.exact.size(),
+               "curve pair " << k << ", degree " << p.degree << " " << p.what);
+    roots += static_cast<int>(p.exact.size());
+    worst_ulps = std::max(worst_ulps, ulps_apart(p.kernel, p.exact));
+    if (p.kernel.size() == p.exact.size())
+      for (std::size_t i = 0; i < p.exact.size(); ++i)
+        worst[static_cast<std::size_t>(p.degree)] =
+            std::max(worst[static_cast<std::size_t>(p.degree)],
+                     std::fabs(p.kernel[i] - p.exact[i]) / p.tolerance);
+  }
+  for (std::size_t d = 2; d <= 25; ++d)
+    BOOST_TEST_MESSAGE("degree " << d << ": kernel within " << worst[d]
+                       << " tolerances; slowest exact: inflections " << c.slowest_inflection[d]
+                       << " s, curvature extrema " << c.slowest_extremum[d] << " s");
+  BOOST_TEST_MESSAGE(c.pairs.size() / 2 << " curves, " << roots << " exact roots; kernel within "
+                     << worst_ulps << " ulps");
+  BOOST_TEST(roots > 1000);  // the comparison sees real roots
+}
+
+// Each kernel parameter within the kernel's documented default tolerance, 1e-14 of the
+// domain length, of the exact one. A FINDING: at this seed 123 of the 2570 roots miss it (121
+// curvature extrema, 2 inflections), from degree 6 on; most by 1 to 600 tolerances, but
+// rational B-splines of degree 15 to 22 by up to 1e-2 in t (5e10 tolerances), a reported
+// extremum where N keeps its sign. The exact roots were confirmed independently: sympy's
+// exact root intervals (bezier_degree_9_reproducer) and, for the worst rational cases, the
+// sign of N from castel::cgal::exact_derivatives on both sides. The kernel bisects on
+// polynomials formed in doubles, and an ill-conditioned simple root of a high-degree
+// polynomial moves by more than 1e-14; curve_features.hpp promises the tolerance wherever
+// the sign is not a multiple root's, so the kernel is wrong against its contract: the
+// failures are expected until it evaluates more accurately (compensated de Casteljau,
+// Graillat et al. 2008) or documents a bound that depends on the conditioning.
+BOOST_AUTO_TEST_CASE(kernel_within_its_tolerance, *boost::unit_test::expected_failures(123)) {
+  const Comparison& c = random_comparison();
+  for (std::size_t k = 0; k < c.pairs.size(); ++k) {
+    const auto& p = c.pairs[k];
+    if (p.kernel.size() != p.exact.size()) continue;  // kernel_counts_match_exact says so
+    BOOST_TEST_CONTEXT("curve pair " << k << ", degree " << p.degree << " " << p.what)
+    check_agree(p.kernel, p.exact, p.tolerance);
+  }
+}
+
+// The first miss of kernel_within_its_tolerance (seed 20260510, degree 9, trial 0): a
+// polynomial Bézier curve of degree 9 whose N (degree 30) has six simple roots in (0, 1).
+// The exact ones were checked independently: sympy 1.14, Poly(N).intervals(eps=2^-70) on
+// the exact rationals of these doubles, gives the same six doubles. The kernel's third is
+// 5.5e-12 (553 tolerances) away.
+BOOST_AUTO_TEST_CASE(bezier_degree_9_reproducer, *boost::unit_test::expected_failures(1)) {
+  const Bezier<2> c({
+      Vec2{{-0x1.b3b1e431e8136p+0, -0x1.2ef6c049c93fcp+1}},
+      Vec2{{-0x1.b4b27434aeca6p+0, -0x1.3c3495833aebp+0}},
+      Vec2{{-0x1.13bd39b68970ap+1, -0x1.52f6aa3e5cae4p+0}},
+      Vec2{{-0x1.33fd2710de68fp+0, -0x1.2f7cb34fee2aep+1}},
+      Vec2{{-0x1.39cec85f68ddep+1, -0x1.493313aa2372bp-1}},
+      Vec2{{-0x1.83751ac4b158bp+0, -0x1.eb9262652f07cp+0}},
+      Vec2{{-0x1.b85b8756cddb2p+0, -0x1.9a25adb2091fep+0}},
+      Vec2{{-0x1.fed9d9662b50ap+0, -0x1.cdc5f7aa9811cp+0}},
+      Vec2{{-0x1.4ae21b93c1e4ep+1, -0x1.148be422c92bp+1}},
+      Vec2{{-0x1.200f56633379ep+1, -0x1.31c8b5adacb22p+1}}});
+  const Params sympy{0.04131423638983943, 0.2600524945073524, 0.31301936262370167,
+                     0.4180081626272196,  0.5790228359848762, 0.9572724805500618};
+  const Params exact = exact_curvature_extrema(c);
+  BOOST_TEST(exact == sympy, boost::test_tools::per_element());
+  const Params kernel = castel::curvature_extrema(c);
+  BOOST_TEST_REQUIRE(kernel.size() == 6u);
+  BOOST_TEST(std::fabs(kernel[2] - exact[2]) <= 1e-14);  // the kernel's tolerance: fails
+}
