@@ -6,6 +6,7 @@
 // yardstick for the kernel's finders (castel/curve_features.hpp) on random curves.
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -206,14 +207,17 @@ struct Comparison {
     const char* what;
   };
   std::vector<Pair> pairs;
-  std::vector<double> slowest_inflection, slowest_extremum;  // seconds, by degree
+  // Seconds, by degree, for polynomial [0] and rational [1] curves.
+  std::array<std::vector<double>, 2> slowest_inflection, slowest_extremum;
 };
 
 const Comparison& random_comparison() {
   static const Comparison c = [] {
     Comparison r;
-    r.slowest_inflection.assign(26, 0.0);
-    r.slowest_extremum.assign(26, 0.0);
+    for (int k : {0, 1}) {
+      r.slowest_inflection[static_cast<std::size_t>(k)].assign(26, 0.0);
+      r.slowest_extremum[static_cast<std::size_t>(k)].assign(26, 0.0);
+    }
     std::mt19937 rng(20260510);
     const auto seconds = [](auto start) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -222,13 +226,15 @@ const Comparison& random_comparison() {
       const auto D = static_cast<std::size_t>(degree);
       for (int trial = 0; trial < 4; ++trial) {
         const bool rational = trial % 2 == 1;
+        auto& slowest_inflection = r.slowest_inflection[rational ? 1 : 0];
+        auto& slowest_extremum = r.slowest_extremum[rational ? 1 : 0];
         const auto compare = [&](const auto& curve, double length, const char* kind) {
           auto start = std::chrono::steady_clock::now();
           Params inflections = exact_inflections(curve);
-          r.slowest_inflection[D] = std::max(r.slowest_inflection[D], seconds(start));
+          slowest_inflection[D] = std::max(slowest_inflection[D], seconds(start));
           start = std::chrono::steady_clock::now();
           Params extrema = exact_curvature_extrema(curve);
-          r.slowest_extremum[D] = std::max(r.slowest_extremum[D], seconds(start));
+          slowest_extremum[D] = std::max(slowest_extremum[D], seconds(start));
           r.pairs.push_back({castel::inflections(curve), std::move(inflections), 1e-14 * length,
                              degree, kind});
           r.pairs.push_back({castel::curvature_extrema(curve), std::move(extrema),
@@ -266,8 +272,10 @@ BOOST_AUTO_TEST_CASE(kernel_counts_match_exact) {
   }
   for (std::size_t d = 2; d <= 25; ++d)
     BOOST_TEST_MESSAGE("degree " << d << ": kernel within " << worst[d]
-                       << " tolerances; slowest exact: inflections " << c.slowest_inflection[d]
-                       << " s, curvature extrema " << c.slowest_extremum[d] << " s");
+                       << " tolerances; slowest exact (polynomial, rational): inflections "
+                       << c.slowest_inflection[0][d] << ", " << c.slowest_inflection[1][d]
+                       << " s; curvature extrema " << c.slowest_extremum[0][d] << ", "
+                       << c.slowest_extremum[1][d] << " s");
   BOOST_TEST_MESSAGE(c.pairs.size() / 2 << " curves, " << roots << " exact roots; kernel within "
                      << worst_ulps << " ulps");
   BOOST_TEST(roots > 1000);  // the comparison sees real roots
