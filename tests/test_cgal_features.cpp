@@ -121,10 +121,11 @@ BOOST_AUTO_TEST_CASE(ordinary_cusp) {
   const Bezier<2> cusp({Vec2{{3, -1}}, Vec2{{-1, 1}}, Vec2{{-1, -1}}, Vec2{{3, 1}}});
   BOOST_TEST(exact_inflections(cusp).empty());
   BOOST_TEST(exact_curvature_extrema(cusp) == Params{0.5}, boost::test_tools::per_element());
-  // The kernel: a triple root, its sign reliable to about eps^(1/3) (curve_features.hpp).
+  // The kernel: a triple root, its accurate sign reliable to about eps^(2/3) (curve_features.hpp;
+  // seen: 1.2e-15 off).
   const auto r = castel::curvature_extrema(cusp);
   BOOST_TEST_REQUIRE(r.size() == 1u);
-  BOOST_TEST(std::fabs(r[0] - 0.5) <= std::cbrt(DBL_EPSILON));
+  BOOST_TEST(std::fabs(r[0] - 0.5) <= std::cbrt(DBL_EPSILON * DBL_EPSILON));
 }
 
 // A line with uneven pole spacing (speed not constant, kappa 0) and an exact circular arc:
@@ -282,18 +283,12 @@ BOOST_AUTO_TEST_CASE(kernel_counts_match_exact) {
 }
 
 // Each kernel parameter within the kernel's documented default tolerance, 1e-14 of the
-// domain length, of the exact one. A FINDING: at this seed 123 of the 2570 roots miss it (121
-// curvature extrema, 2 inflections), from degree 6 on; most by 1 to 600 tolerances, but
-// rational B-splines of degree 15 to 22 by up to 1e-2 in t (5e10 tolerances), a reported
-// extremum where N keeps its sign. The exact roots were confirmed independently: sympy's
-// exact root intervals (bezier_degree_9_reproducer) and, for the worst rational cases, the
-// sign of N from castel::cgal::exact_derivatives on both sides. The kernel bisects on
-// polynomials formed in doubles, and an ill-conditioned simple root of a high-degree
-// polynomial moves by more than 1e-14; curve_features.hpp promises the tolerance wherever
-// the sign is not a multiple root's, so the kernel is wrong against its contract: the
-// failures are expected until it evaluates more accurately (compensated de Casteljau,
-// Graillat et al. 2008) or documents a bound that depends on the conditioning.
-BOOST_AUTO_TEST_CASE(kernel_within_its_tolerance, *boost::unit_test::expected_failures(123)) {
+// domain length, of the exact one. This found 123 of the 2570 roots of this seed beyond it
+// (121 curvature extrema, 2 inflections, from degree 6; rational B-splines of degree 15 to 22
+// by up to 1e-2 in t) while the kernel bisected on Bernstein coefficients formed in doubles;
+// it now refines each root on the signs of its function computed from the curve's
+// double-double derivatives, and all are within the tolerance.
+BOOST_AUTO_TEST_CASE(kernel_within_its_tolerance) {
   const Comparison& c = random_comparison();
   for (std::size_t k = 0; k < c.pairs.size(); ++k) {
     const auto& p = c.pairs[k];
@@ -306,9 +301,9 @@ BOOST_AUTO_TEST_CASE(kernel_within_its_tolerance, *boost::unit_test::expected_fa
 // The first miss of kernel_within_its_tolerance (seed 20260510, degree 9, trial 0): a
 // polynomial Bézier curve of degree 9 whose N (degree 30) has six simple roots in (0, 1).
 // The exact ones were checked independently: sympy 1.14, Poly(N).intervals(eps=2^-70) on
-// the exact rationals of these doubles, gives the same six doubles. The kernel's third is
-// 5.5e-12 (553 tolerances) away.
-BOOST_AUTO_TEST_CASE(bezier_degree_9_reproducer, *boost::unit_test::expected_failures(1)) {
+// the exact rationals of these doubles, gives the same six doubles. The kernel's third was
+// 5.5e-12 (553 tolerances) away before it refined on accurate signs.
+BOOST_AUTO_TEST_CASE(bezier_degree_9_reproducer) {
   const Bezier<2> c({
       Vec2{{-0x1.b3b1e431e8136p+0, -0x1.2ef6c049c93fcp+1}},
       Vec2{{-0x1.b4b27434aeca6p+0, -0x1.3c3495833aebp+0}},
@@ -326,5 +321,5 @@ BOOST_AUTO_TEST_CASE(bezier_degree_9_reproducer, *boost::unit_test::expected_fai
   BOOST_TEST(exact == sympy, boost::test_tools::per_element());
   const Params kernel = castel::curvature_extrema(c);
   BOOST_TEST_REQUIRE(kernel.size() == 6u);
-  BOOST_TEST(std::fabs(kernel[2] - exact[2]) <= 1e-14);  // the kernel's tolerance: fails
+  for (std::size_t i = 0; i < 6; ++i) BOOST_TEST(std::fabs(kernel[i] - exact[i]) <= 1e-14);  // its tolerance
 }

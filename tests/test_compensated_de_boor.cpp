@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(extension_and_orders_above_the_degree) {
   const std::vector<Vec2> poles{{{0, 0}}, {{1, 2}}, {{3, 0}}};
   const std::vector<double> u{0, 0, 1, 1};
   std::vector<Vec2> d(5);
-  compensated_derivatives<2>(2, u, poles, {}, 2.0, d);
+  compensated_derivatives<2>(2, u, poles, {}, 2.0, std::span(d));
   // C(t) = (1-t)^2 P0 + 2 t (1-t) P1 + t^2 P2 at t = 2: (0, -8) + (12, 0) = (8, -8)... by
   // expansion x = 2t(1-t) + 3t^2 = 2t + t^2, y = 4t(1-t).
   BOOST_TEST(d.size() == 5u);

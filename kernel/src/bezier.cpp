@@ -110,7 +110,7 @@ std::vector<Vec<D>> Bezier<D>::derivatives(double t, int k, Extrapolation policy
   if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
   t = apply_extrapolation(t, 0.0, 1.0, policy);
   std::vector<Vec<D>> d(static_cast<std::size_t>(k) + 1);
-  compensated_bezier_derivatives<D>(poles_, weights_, t, d);
+  compensated_bezier_derivatives<D>(poles_, weights_, t, std::span(d));
   return d;
 }
 

@@ -228,7 +228,7 @@ std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation polic
                                             Side side) const {
   if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
   std::vector<Vec<D>> d(static_cast<std::size_t>(k) + 1);
-  derivatives_into(t, policy, side, d);
+  derivatives_into(t, policy, side, std::span(d));
   return d;
 }
 

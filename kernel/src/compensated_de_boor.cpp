@@ -104,8 +104,17 @@ void piece_derivatives(int p, std::span<const double> u, bool bezier, Scratch<No
 }
 
 template <int D>
+void store(Vec<D>& out, int c, const DoubleDouble& x) {
+  out[static_cast<std::size_t>(c)] = x.hi;  // the nearest double to hi + lo: one rounding
+}
+template <int D>
+void store(DoubleDoubleVec<D>& out, int c, const DoubleDouble& x) {
+  out[static_cast<std::size_t>(c)] = x;
+}
+
+template <int D, class Out>
 void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>> P,
-           std::span<const double> w, double t, std::span<Vec<D>> out) {
+           std::span<const double> w, double t, std::span<Out> out) {
   const auto n = static_cast<std::size_t>(p) + 1;
   if (w.empty()) {
     Scratch<Node<D>> q(n);
@@ -114,7 +123,7 @@ void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>
     Scratch<Node<D>> h(out.size());
     piece_derivatives<D>(p, u, bezier, q, t, std::span(&h[0], out.size()));
     for (std::size_t j = 0; j < out.size(); ++j)
-      for (int c = 0; c < D; ++c) out[j][c] = h[j].v[c] + h[j].e[c];
+      for (int c = 0; c < D; ++c) store<D>(out[j], c, dd::two_sum(h[j].v[c], h[j].e[c]));
     return;
   }
   Scratch<Node<D + 1>> q(n);
@@ -143,35 +152,37 @@ void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>
     }
     for (int c = 0; c < D; ++c) {
       C[j][c] = v[c] / w0;
-      out[j][c] = C[j][c].value();
+      store<D>(out[j], c, C[j][c]);
     }
   }
 }
 
 }  // namespace
 
-template <int D>
+template <int D, class Out>
 void compensated_derivatives(int p, std::span<const double> u, std::span<const Vec<D>> P,
-                             std::span<const double> w, double t, std::span<Vec<D>> out) {
-  piece<D>(p, u, false, P, w, t, out);
+                             std::span<const double> w, double t, std::span<Out> out) {
+  piece<D, Out>(p, u, false, P, w, t, out);
 }
 
-template <int D>
+template <int D, class Out>
 void compensated_bezier_derivatives(std::span<const Vec<D>> P, std::span<const double> w, double t,
-                                    std::span<Vec<D>> out) {
+                                    std::span<Out> out) {
   const int p = static_cast<int>(P.size()) - 1;
   Scratch<double> u(2 * static_cast<std::size_t>(p));
   for (int i = 0; i < 2 * p; ++i) u[static_cast<std::size_t>(i)] = i < p ? 0.0 : 1.0;
-  piece<D>(p, std::span<const double>(&u[0], 2 * static_cast<std::size_t>(p)), true, P, w, t, out);
+  piece<D, Out>(p, std::span<const double>(&u[0], 2 * static_cast<std::size_t>(p)), true, P, w, t, out);
 }
 
-template void compensated_derivatives<2>(int, std::span<const double>, std::span<const Vec<2>>,
-                                         std::span<const double>, double, std::span<Vec<2>>);
-template void compensated_derivatives<3>(int, std::span<const double>, std::span<const Vec<3>>,
-                                         std::span<const double>, double, std::span<Vec<3>>);
-template void compensated_bezier_derivatives<2>(std::span<const Vec<2>>, std::span<const double>, double,
-                                                std::span<Vec<2>>);
-template void compensated_bezier_derivatives<3>(std::span<const Vec<3>>, std::span<const double>, double,
-                                                std::span<Vec<3>>);
+#define CASTEL_INSTANTIATE(D, Out)                                                                        \
+  template void compensated_derivatives<D, Out>(int, std::span<const double>, std::span<const Vec<D>>,    \
+                                                std::span<const double>, double, std::span<Out>);         \
+  template void compensated_bezier_derivatives<D, Out>(std::span<const Vec<D>>, std::span<const double>, \
+                                                       double, std::span<Out>);
+CASTEL_INSTANTIATE(2, Vec<2>)
+CASTEL_INSTANTIATE(3, Vec<3>)
+CASTEL_INSTANTIATE(2, DoubleDoubleVec<2>)
+CASTEL_INSTANTIATE(3, DoubleDoubleVec<3>)
+#undef CASTEL_INSTANTIATE
 
 }  // namespace castel

@@ -1,12 +1,18 @@
 #include "castel/curve_features.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <span>
 #include <limits>
 #include <string>
 #include <utility>
 
 #include "castel/bezier_subdivision.hpp"
 #include "castel/bspline_decomposition.hpp"
+#include "castel/compensated_de_boor.hpp"
+#include "castel/double_double.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
 #include "castel/validation.hpp"
@@ -275,6 +281,83 @@ SignChanges sign_changes(Bernstein f, double first, double last, double tol) {
   return s;
 }
 
+enum class Feature { inflection, curvature_extremum };
+
+// The sign at t of the feature's function, computed from the curve's own derivatives in
+// double-double (compensated de Boor, not rounded): x'y'' - y'x'' or
+// (x'y''' - y'x''')(x'^2 + y'^2) - 3 (x'y'' - y'x'')(x'x'' + y'y''), of the Cartesian
+// derivatives of a rational curve too (the same signs as det(H, H', H'') and the rational
+// bracket). Its error is about eps^2 of the terms, where the Bernstein coefficients formed in
+// doubles carry eps of them: the roots they give move by that over the function's slope,
+// more than the tolerance at high degrees (rational curves of degree 15 to 22: up to 1e-2).
+using SignAt = std::function<int(double, Side)>;
+
+int feature_sign(std::span<const DoubleDoubleVec<2>> d, Feature kind) {
+  const auto cross = [](const DoubleDoubleVec<2>& a, const DoubleDoubleVec<2>& b) { return a[0] * b[1] - a[1] * b[0]; };
+  const auto dot2 = [](const DoubleDoubleVec<2>& a, const DoubleDoubleVec<2>& b) { return a[0] * b[0] + a[1] * b[1]; };
+  const DoubleDouble f =
+      kind == Feature::inflection
+          ? cross(d[1], d[2])
+          : cross(d[1], d[3]) * dot2(d[1], d[1]) - DoubleDouble(3.0) * cross(d[1], d[2]) * dot2(d[1], d[2]);
+  return sign(f.hi);  // hi + lo is normalised: hi carries the sign
+}
+
+SignAt accurate_sign(const Bezier<2>& curve, Feature kind) {
+  return [&curve, kind](double t, Side) {
+    std::array<DoubleDoubleVec<2>, 4> d;
+    compensated_bezier_derivatives<2, DoubleDoubleVec<2>>(curve.poles(), curve.weights(), t, std::span(d));
+    return feature_sign(d, kind);
+  };
+}
+
+SignAt accurate_sign(const BSpline<2>& curve, Feature kind) {
+  return [&curve, kind](double t, Side side) {
+    const auto p = static_cast<std::size_t>(curve.degree());
+    const auto first = static_cast<std::size_t>(curve.find_span(t, side)) - p;
+    std::array<DoubleDoubleVec<2>, 4> d;
+    compensated_derivatives<2, DoubleDoubleVec<2>>(
+        curve.degree(), std::span(curve.knots()).subspan(first + 1, 2 * p),
+        std::span(curve.poles()).subspan(first, p + 1),
+        curve.is_rational() ? std::span(curve.weights()).subspan(first, p + 1) : std::span<const double>(), t,
+        std::span(d));
+    return feature_sign(d, kind);
+  };
+}
+
+// Each root r found on the Bernstein coefficients in (a, c), moved to the accurate sign
+// change near it: a bracket around r grown by factors of 8 from tol up to halfway to its
+// neighbours, then bisection to tol on the accurate signs. A root whose neighbourhood shows
+// no accurate sign change (the function flat to eps^2) stays where it was found.
+void refine(std::vector<double>& roots, double a, double c, double tol, const SignAt& sign_at) {
+  const std::vector<double> found = roots;
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    const double r = found[i];
+    const double lo_limit = i == 0 ? a : 0.5 * (found[i - 1] + r);
+    const double hi_limit = i + 1 == found.size() ? c : 0.5 * (r + found[i + 1]);
+    double lo = r, hi = r;
+    int s_lo = 0, s_hi = 0;
+    for (double delta = tol;; delta *= 8) {
+      lo = std::max(r - delta, lo_limit);
+      hi = std::min(r + delta, hi_limit);
+      s_lo = sign_at(lo, Side::right);
+      s_hi = sign_at(hi, Side::left);
+      if ((s_lo != 0 && s_hi != 0 && s_lo != s_hi) || (lo == lo_limit && hi == hi_limit)) break;
+    }
+    if (s_lo == 0 || s_hi == 0 || s_lo == s_hi) continue;
+    while (hi - lo > tol) {
+      const double mid = lo + 0.5 * (hi - lo);
+      if (!(mid > lo && mid < hi)) break;
+      const int s = sign_at(mid, Side::right);
+      if (s == 0) {
+        lo = hi = mid;
+        break;
+      }
+      (s == s_lo ? lo : hi) = mid;
+    }
+    roots[i] = lo + 0.5 * (hi - lo);
+  }
+}
+
 double checked_tolerance(double tolerance, const Domain& d) {
   if (tolerance == -1) return 1e-14 * d.length();
   check_finite(tolerance, "tolerance");
@@ -284,25 +367,29 @@ double checked_tolerance(double tolerance, const Domain& d) {
   return tolerance;
 }
 
-template <class Polynomial>
-std::vector<double> bezier_features(const Bezier<2>& curve, double tolerance,
-                                    Polynomial polynomial) {
-  const double tol = checked_tolerance(tolerance, curve.domain());
-  if (curve.degree() < 2) return {};
-  return sign_changes(polynomial(curve), 0.0, 1.0, tol).roots;
+Bernstein feature_polynomial(const Bezier<2>& curve, Feature kind) {
+  return kind == Feature::inflection ? signed_area_polynomial(curve) : curvature_derivative_numerator(curve);
 }
 
-template <class Polynomial>
-std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance,
-                                     Polynomial polynomial) {
+std::vector<double> bezier_features(const Bezier<2>& curve, double tolerance, Feature kind) {
+  const double tol = checked_tolerance(tolerance, curve.domain());
+  if (curve.degree() < 2) return {};
+  std::vector<double> roots = sign_changes(feature_polynomial(curve, kind), 0.0, 1.0, tol).roots;
+  refine(roots, 0.0, 1.0, tol, accurate_sign(curve, kind));
+  return roots;
+}
+
+std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, Feature kind) {
   const Domain dom = curve.domain();
   const double tol = checked_tolerance(tolerance, dom);
   if (curve.degree() < 2) return {};
   std::vector<double> result;
   int carried = 0, first_carried = 0;  // the sign before the current piece; the first one
   double carried_at = dom.first;       // where the last curved piece ended
+  const SignAt sign_at = accurate_sign(curve, kind);
   for (const auto& piece : decompose_to_bezier(curve)) {
-    const SignChanges s = sign_changes(polynomial(piece.curve), piece.first, piece.last, tol);
+    SignChanges s = sign_changes(feature_polynomial(piece.curve, kind), piece.first, piece.last, tol);
+    refine(s.roots, piece.first, piece.last, tol, sign_at);
     if (s.start_sign == 0) continue;  // straight (or constant curvature): no sign
     if (carried != 0 && s.start_sign != carried) result.push_back(carried_at);
     if (first_carried == 0) first_carried = s.start_sign;
@@ -322,19 +409,19 @@ std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance,
 }  // namespace
 
 std::vector<double> inflections(const Bezier<2>& curve, double tolerance) {
-  return bezier_features(curve, tolerance, signed_area_polynomial);
+  return bezier_features(curve, tolerance, Feature::inflection);
 }
 
 std::vector<double> inflections(const BSpline<2>& curve, double tolerance) {
-  return bspline_features(curve, tolerance, signed_area_polynomial);
+  return bspline_features(curve, tolerance, Feature::inflection);
 }
 
 std::vector<double> curvature_extrema(const Bezier<2>& curve, double tolerance) {
-  return bezier_features(curve, tolerance, curvature_derivative_numerator);
+  return bezier_features(curve, tolerance, Feature::curvature_extremum);
 }
 
 std::vector<double> curvature_extrema(const BSpline<2>& curve, double tolerance) {
-  return bspline_features(curve, tolerance, curvature_derivative_numerator);
+  return bspline_features(curve, tolerance, Feature::curvature_extremum);
 }
 
 }  // namespace castel

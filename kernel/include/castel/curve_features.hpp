@@ -10,8 +10,13 @@
 // Rounding: every coefficient carries a running bound of the magnitudes it was summed from
 // (Higham, "Accuracy and Stability of Numerical Algorithms", §3.3); a coefficient below
 // 8 (degree + 8) eps times that bound is taken as 0, so a curve straight to rounding has no
-// inflection. Near a root of multiplicity m the computed sign is reliable only to about
-// eps^(1/m) of the parameter range; the tolerance is met wherever the sign is reliable.
+// inflection. The coefficients, formed in doubles, place an ill-conditioned root of a
+// high-degree polynomial too roughly, so each root is then refined on the sign of its
+// function computed from the curve's own derivatives in double-double (compensated de Boor):
+// a bracket grown around the root until that sign changes, then bisection. Near a root of
+// multiplicity m that sign is reliable to about eps^(2/m) of the parameter range; the
+// tolerance is met wherever it is reliable (checked against CGAL's exact roots,
+// tests/test_cgal_features.cpp).
 #pragma once
 
 #include <vector>
