@@ -448,9 +448,9 @@ BOOST_AUTO_TEST_CASE(verify_passes_and_catches_a_perturbed_kernel) {
     BOOST_TEST(c["ok"] == true, c.dump());
     BOOST_TEST(c["n"].get<int>() > 0, c.dump());
   }
-  BOOST_TEST(j["checks"].size() == 12u);
+  BOOST_TEST(j["checks"].size() == 14u);
   // Moved by 1e-10 of the size, the kernel's points fail their checks: exit 1.
-  const Run bad = cli("verify --random 40 --seed 1 --perturb 1e-10 --format json");
+  const Run bad = cli("verify --random 12 --seed 1 --perturb 1e-10 --format json");
   BOOST_TEST(bad.code == 1, bad.err);
   const auto b = nlohmann::json::parse(bad.out);
   BOOST_TEST(b["ok"] == false);

@@ -15,6 +15,8 @@
 #include "castel/bounding_box.hpp"
 #include "castel/cgal/exact_bezier.hpp"
 #include "castel/cgal/exact_bspline.hpp"
+#include "castel/cgal/exact_features.hpp"
+#include "castel/curve_features.hpp"
 #include "castel/document.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
@@ -60,7 +62,31 @@ struct CurveResult {
   // Planar polynomial Bézier curves (a B-spline with one span over [0, 1] is one): the exact
   // reference against CGAL's own algorithm, Arr_Bezier_curve_traits_2, at every sample.
   std::size_t arrangement_samples = 0, arrangement_differ = 0;
+  // Planar curves: the kernel's inflections and curvature extrema against CGAL's exact roots
+  // (Algebraic_kernel_d_1), the parameter distance in the domain's length.
+  struct Features {
+    bool compared = false, same_count = true;
+    std::size_t roots = 0;
+    double abs = 0, rel = 0, ulps = 0;
+  } inflections, curvature_extrema;
 };
+
+// The kernel's roots against the exact ones: the same number, then the largest distance.
+CurveResult::Features compare_roots(const std::vector<double>& kernel, const std::vector<double>& exact,
+                                    double domain_length) {
+  CurveResult::Features f;
+  f.compared = true;
+  f.roots = exact.size();
+  f.same_count = kernel.size() == exact.size();
+  if (!f.same_count) return f;
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    const double d = std::fabs(kernel[i] - exact[i]), e = std::fabs(exact[i]);
+    f.abs = std::max(f.abs, d);
+    f.ulps = std::max(f.ulps, d / (std::nextafter(e, std::numeric_limits<double>::infinity()) - e));
+  }
+  f.rel = f.abs / domain_length;
+  return f;
+}
 
 // The curve as a Bézier curve on [0, 1] with the same poles, when it is one.
 template <int D>
@@ -152,8 +178,12 @@ CurveResult check_curve(const std::string& name, const Curve& c, const VerifyOpt
     spans.push_back({0.0, 1.0});
   }
   std::optional<Bezier<2>> planar;
-  if constexpr (D == 2)
+  if constexpr (D == 2) {
     if (!c.is_rational()) planar = as_bezier(c);
+    const double length = c.domain().length();
+    r.inflections = compare_roots(inflections(c), cgal::exact_inflections(c), length);
+    r.curvature_extrema = compare_roots(curvature_extrema(c), cgal::exact_curvature_extrema(c), length);
+  }
   for (const auto& [a, b] : spans) {
     const double h = b - a;
     for (const auto& [t, side] : span_samples(a, b)) {
@@ -310,6 +340,28 @@ std::vector<Check> summarize(const std::vector<CurveResult>& results) {
   }
   arrangement.ok = arrangement.max_abs == 0;
   checks.push_back(arrangement);
+  // The finders' tolerance, 1e-14 of the domain length (curve_features.hpp); n counts roots.
+  const auto feature_check = [&](const std::string& what, CurveResult::Features CurveResult::*member) {
+    Check c{what, 0, 0, 0, 0, 1e-14, true, {}};
+    for (const auto& r : results) {
+      const auto& f = r.*member;
+      if (!f.compared) continue;
+      c.n += f.roots;
+      if (!f.same_count || f.rel > c.max_rel) {
+        if (c.worst.empty() || !f.same_count)
+          c.worst = f.same_count ? fmt::format("{} (degree {}): {:.3g} of the domain", r.name, r.degree, f.rel)
+                                 : fmt::format("{} (degree {}): not as many roots as exact", r.name, r.degree);
+      }
+      if (!f.same_count) c.ok = false;
+      c.max_abs = std::max(c.max_abs, f.abs);
+      c.max_rel = std::max(c.max_rel, f.rel);
+      c.max_ulps = std::max(c.max_ulps, f.ulps);
+    }
+    c.ok = c.ok && c.max_rel <= 1e-14;
+    checks.push_back(c);
+  };
+  feature_check("kernel inflections vs exact (planar, roots)", &CurveResult::inflections);
+  feature_check("kernel curvature extrema vs exact (planar, roots)", &CurveResult::curvature_extrema);
   return checks;
 }
 
