@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
-#include <iomanip>
 #include <random>
 #include <vector>
 

@@ -109,3 +109,35 @@ BOOST_AUTO_TEST_CASE(extension_and_orders_above_the_degree) {
   BOOST_TEST(d[3][0] == 0.0);
   BOOST_TEST(d[4][1] == 0.0);
 }
+
+// Huge and tiny curves: scaled by 2^1000 or 2^-1000 the results scale exactly, where the
+// differences of poles near 1e308 and Dekker's halves would overflow (NaN) unscaled.
+BOOST_AUTO_TEST_CASE(huge_and_tiny_coordinates) {
+  std::mt19937 rng(7u);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec2> poles;
+  std::vector<double> weights;
+  for (int i = 0; i < 8; ++i) {
+    poles.push_back({{unit(rng), unit(rng)}});
+    weights.push_back(1.5 + unit(rng));
+  }
+  for (const bool rational : {false, true}) {
+    const Bezier<2> unit_curve(poles, rational ? weights : std::vector<double>{});
+    for (const int e : {1000, 1020, -1000}) {
+      std::vector<Vec2> scaled;
+      for (const auto& p : poles) scaled.push_back({{std::ldexp(p[0], e), std::ldexp(p[1], e)}});
+      const Bezier<2> c(scaled, rational ? weights : std::vector<double>{});
+      for (const double t : {0.0, 0.3, 0.7, 1.0}) {
+        const auto a = unit_curve.derivatives(t, 2), b = c.derivatives(t, 2);
+        for (std::size_t k = 0; k < 3; ++k)
+          for (std::size_t j = 0; j < 2; ++j)
+            BOOST_TEST(b[k][j] == std::ldexp(a[k][j], e), "e " << e << " t " << t << " k " << k);
+      }
+    }
+  }
+  // Poles (1e308, 0) and (-1e308, 1): their difference overflows a double, not the curve.
+  const Bezier<2> wide({Vec2{{1e308, 0}}, Vec2{{-1e308, 1}}});
+  BOOST_TEST(wide.evaluate(0.0)[0] == 1e308);
+  BOOST_TEST(wide.evaluate(0.5)[0] == 0.0);
+  BOOST_TEST(wide.evaluate(0.5)[1] == 0.5);
+}

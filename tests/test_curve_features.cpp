@@ -450,3 +450,22 @@ BOOST_AUTO_TEST_CASE(tolerance_honoured) {
   BOOST_TEST(std::fabs(merged[0] - r2) <= 1e-3);
   BOOST_TEST(inflections(three).size() == 3u);
 }
+
+// The refinement's signs are formed from derivatives scaled to about 1, so a curve scaled by
+// a power of two, however large or small, has the same features bit for bit.
+BOOST_AUTO_TEST_CASE(features_do_not_depend_on_scale) {
+  std::mt19937 rng(20261213u);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec2> poles;
+  for (int i = 0; i <= 10; ++i) poles.push_back({{i + 0.5 * unit(rng), unit(rng)}});
+  const Bezier<2> c(poles);
+  const auto inflections_1 = inflections(c), extrema_1 = curvature_extrema(c);
+  BOOST_TEST(extrema_1.size() >= 2u);
+  for (const int e : {-280, -600, 280, 600}) {
+    std::vector<Vec2> scaled;
+    for (const auto& p : poles) scaled.push_back({{std::ldexp(p[0], e), std::ldexp(p[1], e)}});
+    const Bezier<2> s(scaled);
+    BOOST_TEST(inflections(s) == inflections_1, boost::test_tools::per_element());
+    BOOST_TEST(curvature_extrema(s) == extrema_1, boost::test_tools::per_element());
+  }
+}

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE spline_families_interpolation
 #include <boost/test/unit_test.hpp>
 
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -241,10 +242,15 @@ BOOST_AUTO_TEST_CASE(very_uneven_params_solve_or_fail_by_name) {
       BOOST_TEST(size > 1e8);  // the steep start the gap forces
       check_interpolates(c, points, params, 1e-14 * size);  // rounding of poles that large
       if (end == EndCondition::natural) {
-        // C'' = 0 to the rounding of the poles: an ulp of a pole over the span's length
-        // squared (1e-20 at the start) is the second derivative that rounding can leave.
-        BOOST_TEST(castel::max_abs(c.derivatives(params.front(), 2)[2]) <= 1e-14 * size / (1e-10 * 1e-10));
-        BOOST_TEST(castel::max_abs(c.derivatives(params.back(), 2)[2]) <= 1e-14 * size);
+        // C'' = 0 to the rounding of the three poles it depends on: an ulp of them over the
+        // span's length squared (1e-20 at the start) is what rounding can leave.
+        const auto end_second_derivative = [&](std::size_t first, double h) {
+          double local = 0;
+          for (std::size_t i = first; i < first + 3; ++i) local = std::fmax(local, castel::max_abs(c.poles()[i]));
+          return 4 * DBL_EPSILON * local / (h * h);
+        };
+        BOOST_TEST(castel::max_abs(c.derivatives(params.front(), 2)[2]) <= end_second_derivative(0, 1e-10));
+        BOOST_TEST(castel::max_abs(c.derivatives(params.back(), 2)[2]) <= end_second_derivative(c.poles().size() - 3, 1.0));
       }
     }
   }

@@ -215,12 +215,16 @@ template <int D>
 void BSpline<D>::derivatives_into(double t, Extrapolation policy, Side side,
                                   std::span<Vec<D>> out) const {
   t = parameter(t, policy);
-  const int span = find_span(t, side);
+  const SpanPiece piece = span_piece(find_span(t, side));
+  compensated_derivatives<D>(degree_, piece.knots, piece.poles, piece.weights, t, out);
+}
+
+template <int D>
+typename BSpline<D>::SpanPiece BSpline<D>::span_piece(int span) const {
   const auto P = static_cast<std::size_t>(degree_);
   const auto first = static_cast<std::size_t>(span) - P;
-  compensated_derivatives<D>(
-      degree_, std::span(knots_).subspan(first + 1, 2 * P), std::span(poles_).subspan(first, P + 1),
-      is_rational() ? std::span(weights_).subspan(first, P + 1) : std::span<const double>(), t, out);
+  return {std::span(knots_).subspan(first + 1, 2 * P), std::span(poles_).subspan(first, P + 1),
+          is_rational() ? std::span(weights_).subspan(first, P + 1) : std::span<const double>()};
 }
 
 template <int D>

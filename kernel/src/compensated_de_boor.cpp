@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "castel/bezier.hpp"
 #include "castel/double_double.hpp"
@@ -21,8 +23,9 @@ struct Node {
   std::array<double, M> v, e;  // left uninitialised in Scratch: every use assigns first
 };
 
-// n items on the stack for the degrees CAD uses, on the heap beyond.
-template <class T>
+// n items on the stack for the degrees CAD uses (N: degree 25, OCCT's largest), on the heap
+// beyond.
+template <class T, std::size_t N = 26>
 class Scratch {
  public:
   explicit Scratch(std::size_t n) {
@@ -34,7 +37,7 @@ class Scratch {
   T& operator[](std::size_t i) { return data_[i]; }
 
  private:
-  std::array<T, 26> small_;  // degree 25, OCCT's largest
+  std::array<T, N> small_;
   std::vector<T> big_;
   T* data_;
 };
@@ -112,28 +115,45 @@ void store(DoubleDoubleVec<D>& out, int c, const DoubleDouble& x) {
   out[static_cast<std::size_t>(c)] = x;
 }
 
+// e such that 2^-e brings `largest` near 1 when it lies outside [2^-500, 2^500], else 0.
+// Poles and weights are scaled by 2^-e, exactly, so that neither the triangle's differences
+// and products nor Dekker's halves (exact below 2^995) overflow or go subnormal; the results
+// are scaled back, exactly unless they overflow themselves.
+int scale_exponent(double largest) {
+  return largest > 0x1p500 || (largest > 0 && largest < 0x1p-500) ? std::ilogb(largest) : 0;
+}
+
+DoubleDouble scaled(const DoubleDouble& x, int e) { return {std::ldexp(x.hi, e), std::ldexp(x.lo, e)}; }
+
 template <int D, class Out>
 void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>> P,
            std::span<const double> w, double t, std::span<Out> out) {
   const auto n = static_cast<std::size_t>(p) + 1;
+  double largest = 0;
+  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, max_abs(P[i]));
+  const int e = scale_exponent(largest);
   if (w.empty()) {
     Scratch<Node<D>> q(n);
     for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < D; ++c) q[i].v[c] = P[i][c], q[i].e[c] = 0;
+      for (int c = 0; c < D; ++c) q[i].v[c] = std::ldexp(P[i][c], -e), q[i].e[c] = 0;
     Scratch<Node<D>> h(out.size());
     piece_derivatives<D>(p, u, bezier, q, t, std::span(&h[0], out.size()));
     for (std::size_t j = 0; j < out.size(); ++j)
-      for (int c = 0; c < D; ++c) store<D>(out[j], c, dd::two_sum(h[j].v[c], h[j].e[c]));
+      for (int c = 0; c < D; ++c) store<D>(out[j], c, scaled(dd::two_sum(h[j].v[c], h[j].e[c]), e));
     return;
   }
+  double heaviest = 0;
+  for (std::size_t i = 0; i < n; ++i) heaviest = std::max(heaviest, w[i]);
+  const int ew = scale_exponent(heaviest);  // a common factor of the weights changes nothing
   Scratch<Node<D + 1>> q(n);
   for (std::size_t i = 0; i < n; ++i) {
+    const double wi = std::ldexp(w[i], -ew);
     for (int c = 0; c < D; ++c) {
-      const DoubleDouble wp = dd::two_product(w[i], P[i][c]);  // w P, exactly
+      const DoubleDouble wp = dd::two_product(wi, std::ldexp(P[i][c], -e));  // w P, exactly
       q[i].v[c] = wp.hi;
       q[i].e[c] = wp.lo;
     }
-    q[i].v[D] = w[i];
+    q[i].v[D] = wi;
     q[i].e[D] = 0;
   }
   Scratch<Node<D + 1>> h(out.size());
@@ -152,7 +172,7 @@ void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>
     }
     for (int c = 0; c < D; ++c) {
       C[j][c] = v[c] / w0;
-      store<D>(out[j], c, C[j][c]);
+      store<D>(out[j], c, scaled(C[j][c], e));
     }
   }
 }
@@ -169,7 +189,7 @@ template <int D, class Out>
 void compensated_bezier_derivatives(std::span<const Vec<D>> P, std::span<const double> w, double t,
                                     std::span<Out> out) {
   const int p = static_cast<int>(P.size()) - 1;
-  Scratch<double> u(2 * static_cast<std::size_t>(p));
+  Scratch<double, 50> u(2 * static_cast<std::size_t>(p));
   for (int i = 0; i < 2 * p; ++i) u[static_cast<std::size_t>(i)] = i < p ? 0.0 : 1.0;
   piece<D, Out>(p, std::span<const double>(&u[0], 2 * static_cast<std::size_t>(p)), true, P, w, t, out);
 }

@@ -292,7 +292,22 @@ enum class Feature { inflection, curvature_extremum };
 // more than the tolerance at high degrees (rational curves of degree 15 to 22: up to 1e-2).
 using SignAt = std::function<int(double, Side)>;
 
-int feature_sign(std::span<const DoubleDoubleVec<2>> d, Feature kind) {
+// The largest |coordinate|'s binary exponent, 0 for a zero vector.
+int exponent(const DoubleDoubleVec<2>& v) {
+  const double m = std::fmax(std::fabs(v[0].hi), std::fabs(v[1].hi));
+  return m > 0 ? std::ilogb(m) : 0;
+}
+
+// d[1..3] are scaled first to d_k s c^k with s, c powers of two making |d1| and |d2| about 1
+// (c = 2^(e1 - e2), s = 2^(e2 - 2 e1)): both functions are homogeneous (s^2 c^3 and
+// s^4 c^6), so their signs do not change, and the products neither overflow nor underflow
+// for curves of any size or speed.
+int feature_sign(std::span<DoubleDoubleVec<2>> d, Feature kind) {
+  const int e1 = exponent(d[1]), e2 = exponent(d[2]);
+  for (int k = 1; k <= (kind == Feature::inflection ? 2 : 3); ++k) {
+    const int e = (e2 - 2 * e1) + k * (e1 - e2);
+    for (auto& x : d[static_cast<std::size_t>(k)]) x = {std::ldexp(x.hi, e), std::ldexp(x.lo, e)};
+  }
   const auto cross = [](const DoubleDoubleVec<2>& a, const DoubleDoubleVec<2>& b) { return a[0] * b[1] - a[1] * b[0]; };
   const auto dot2 = [](const DoubleDoubleVec<2>& a, const DoubleDoubleVec<2>& b) { return a[0] * b[0] + a[1] * b[1]; };
   const DoubleDouble f =
@@ -312,14 +327,10 @@ SignAt accurate_sign(const Bezier<2>& curve, Feature kind) {
 
 SignAt accurate_sign(const BSpline<2>& curve, Feature kind) {
   return [&curve, kind](double t, Side side) {
-    const auto p = static_cast<std::size_t>(curve.degree());
-    const auto first = static_cast<std::size_t>(curve.find_span(t, side)) - p;
+    const auto piece = curve.span_piece(curve.find_span(t, side));
     std::array<DoubleDoubleVec<2>, 4> d;
-    compensated_derivatives<2, DoubleDoubleVec<2>>(
-        curve.degree(), std::span(curve.knots()).subspan(first + 1, 2 * p),
-        std::span(curve.poles()).subspan(first, p + 1),
-        curve.is_rational() ? std::span(curve.weights()).subspan(first, p + 1) : std::span<const double>(), t,
-        std::span(d));
+    compensated_derivatives<2, DoubleDoubleVec<2>>(curve.degree(), piece.knots, piece.poles, piece.weights, t,
+                                                   std::span(d));
     return feature_sign(d, kind);
   };
 }
@@ -359,7 +370,12 @@ void refine(std::vector<double>& roots, double a, double c, double tol, const Si
 }
 
 double checked_tolerance(double tolerance, const Domain& d) {
-  if (tolerance == -1) return 1e-14 * d.length();
+  if (tolerance == -1) {
+    // 1e-14 of the length, or 2 ulps of the domain's far end where that is more: a parameter
+    // is not held more finely than its ulp.
+    const double end = std::fmax(std::fabs(d.first), std::fabs(d.last));
+    return std::fmax(1e-14 * d.length(), 2 * (std::nextafter(end, HUGE_VAL) - end));
+  }
   check_finite(tolerance, "tolerance");
   if (!(tolerance > 0))
     throw Error("tolerance = " + fmt_number(tolerance) +

@@ -35,9 +35,8 @@ class Bezier {
   std::vector<Vec<D + 1>> homogeneous() const;
   static Bezier from_homogeneous(const std::vector<Vec<D + 1>>& h);
 
-  /// C(t) by de Casteljau's algorithm (on homogeneous points when rational), in
-  /// double-double arithmetic and rounded once (compensated_de_boor.hpp): within about half an
-  /// ulp of each coordinate.
+  /// C(t) by de Casteljau's algorithm (on homogeneous points when rational), compensated
+  /// (compensated_de_boor.hpp): as accurate as in twice the precision, then rounded once.
   Vec<D> evaluate(double t, Extrapolation policy = Extrapolation::error) const;
 
   /// C(t) as the Bernstein sum in Horner-like form (nested multiplication in s = t/(1-t),
@@ -45,8 +44,8 @@ class Bezier {
   Vec<D> evaluate_bernstein(double t, Extrapolation policy = Extrapolation::error) const;
 
   /// The point and the first k derivatives, d[0] .. d[k]: de Casteljau on the forward
-  /// differences of the poles, on (w P, w) then The NURBS Book eq. 4.8 when rational, all in
-  /// double-double arithmetic and each coordinate rounded once (compensated_de_boor.hpp).
+  /// differences of the poles, on (w P, w) then The NURBS Book eq. 4.8 when rational,
+  /// compensated and each coordinate rounded once, as BSpline::derivatives.
   std::vector<Vec<D>> derivatives(double t, int k,
                                   Extrapolation policy = Extrapolation::error) const;
 

@@ -56,11 +56,22 @@ class BSpline {
                   Side side = Side::right) const;
 
   /// The point and the first k derivatives; at a knot, the one-sided limits from `side`.
-  /// de Boor on Böhm's derivative poles and the quotient rule (A4.2) in double-double
-  /// arithmetic, each coordinate rounded once (compensated_de_boor.hpp): within about half an
-  /// ulp of each coordinate of the exact value of the curve the doubles describe.
+  /// Compensated de Boor on Böhm's derivative poles, the quotient rule (A4.2) in
+  /// double-double (compensated_de_boor.hpp): as if computed in twice the precision and
+  /// rounded once, so half an ulp of each coordinate of the exact value unless that value is
+  /// far smaller than its terms (high derivatives across short spans, coordinates that cancel
+  /// to nearly 0), where the error is about eps^2 of the terms.
   std::vector<Vec<D>> derivatives(double t, int k, Extrapolation policy = Extrapolation::error,
                                   Side side = Side::right) const;
+
+  /// The polynomial piece of knot span `span` (find_span) as compensated_derivatives takes
+  /// it: the 2p knots around the span, its p + 1 poles, their weights (empty if polynomial).
+  struct SpanPiece {
+    std::span<const double> knots;
+    std::span<const Vec<D>> poles;
+    std::span<const double> weights;
+  };
+  SpanPiece span_piece(int span) const;
 
   /// The distinct interior knot values with their multiplicities (end knots excluded).
   std::vector<std::pair<double, int>> interior_knots() const;

@@ -29,7 +29,8 @@ using DoubleDoubleVec = std::array<DoubleDouble, D>;
 /// Out = Vec<D>: each coordinate rounded once; Out = DoubleDoubleVec<D>: not rounded, for
 /// callers that go on computing with the values (signs of curvature near its roots).
 /// Requires p >= 1, u[p-1] < u[p] and, for a rational piece, weights > 0; the caller
-/// validates. No allocation up to degree 25.
+/// validates. No allocation up to degree 25. Poles and weights beyond 2^±500 are scaled by
+/// a power of two first (exactly), so that no intermediate overflows.
 template <int D, class Out = Vec<D>>
 void compensated_derivatives(int p, std::span<const double> u, std::span<const Vec<D>> P,
                              std::span<const double> w, double t, std::span<Out> out);

@@ -28,7 +28,8 @@ namespace castel {
 
 /// Parameters inside the domain where the signed curvature of a planar curve
 /// changes sign (x'y'' - y'x'' has a root of odd multiplicity), in increasing order, each
-/// within `tolerance` in t (-1: 1e-14 of the domain length; otherwise finite and > 0).
+/// within `tolerance` in t (-1: 1e-14 of the domain length, or 2 ulps of the domain's far
+/// end when that is larger; otherwise finite and > 0).
 /// x'y'' - y'x'' is formed exactly (up to rounding) in Bernstein form, degree 2p - 3.
 /// Throws castel::Error naming `tolerance` when it is neither -1 nor finite and > 0.
 /// Sign changes closer together than `tolerance` count by parity: an odd cluster gives one

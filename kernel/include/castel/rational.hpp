@@ -1,16 +1,11 @@
-// From the derivatives of a curve in homogeneous coordinates (w C, w) to those of C.
+// Homogeneous coordinates (w P, w) of rational curves: to them and back. (The derivatives of
+// a rational curve from its homogeneous ones, The NURBS Book eq. 4.8, are taken in
+// compensated_de_boor.cpp.)
 #pragma once
-
-#include <vector>
 
 #include "castel/vec.hpp"
 
 namespace castel {
-
-/// Given h[j] = (A^(j), w^(j)) for j = 0..k, where A = w C, returns C^(j) for j = 0..k:
-/// C^(k) = (A^(k) - sum_{i=1..k} C(k,i) w^(i) C^(k-i)) / w (The NURBS Book eq. 4.8, A4.2).
-template <int D>
-std::vector<Vec<D>> rational_derivatives(const std::vector<Vec<D + 1>>& h);
 
 /// The Euclidean point of a homogeneous one.
 template <int D>

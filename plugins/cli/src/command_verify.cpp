@@ -63,28 +63,40 @@ struct CurveResult {
   // reference against CGAL's own algorithm, Arr_Bezier_curve_traits_2, at every sample.
   std::size_t arrangement_samples = 0, arrangement_differ = 0;
   // Planar curves: the kernel's inflections and curvature extrema against CGAL's exact roots
-  // (Algebraic_kernel_d_1), the parameter distance in the domain's length.
+  // (Algebraic_kernel_d_1): the distance relative to the domain's length, in ulps of the
+  // larger of the root and the length, and against the finders' default tolerance.
   struct Features {
     bool compared = false, same_count = true;
     std::size_t roots = 0;
-    double abs = 0, rel = 0, ulps = 0;
+    double abs = 0, rel = 0, ulps = 0, of_tolerance = 0;
   } inflections, curvature_extrema;
 };
 
-// The kernel's roots against the exact ones: the same number, then the largest distance.
+double ulp_of(double x) {
+  x = std::fabs(x);
+  return std::nextafter(x, std::numeric_limits<double>::infinity()) - x;
+}
+
+// The kernel's roots against the exact ones: the same number, then the largest distance. The
+// finders' default tolerance is 1e-14 of the domain's length, or 2 ulps of its far end when
+// that is larger (curve_features.hpp).
 CurveResult::Features compare_roots(const std::vector<double>& kernel, const std::vector<double>& exact,
-                                    double domain_length) {
+                                    const Domain& domain) {
   CurveResult::Features f;
   f.compared = true;
   f.roots = exact.size();
   f.same_count = kernel.size() == exact.size();
   if (!f.same_count) return f;
+  const double length = domain.length();
+  const double tolerance =
+      std::max(1e-14 * length, 2 * ulp_of(std::max(std::fabs(domain.first), std::fabs(domain.last))));
   for (std::size_t i = 0; i < exact.size(); ++i) {
-    const double d = std::fabs(kernel[i] - exact[i]), e = std::fabs(exact[i]);
+    const double d = std::fabs(kernel[i] - exact[i]);
     f.abs = std::max(f.abs, d);
-    f.ulps = std::max(f.ulps, d / (std::nextafter(e, std::numeric_limits<double>::infinity()) - e));
+    f.ulps = std::max(f.ulps, d / ulp_of(std::max(std::fabs(exact[i]), length)));
+    f.of_tolerance = std::max(f.of_tolerance, d / tolerance);
   }
-  f.rel = f.abs / domain_length;
+  f.rel = f.abs / length;
   return f;
 }
 
@@ -108,8 +120,7 @@ std::optional<Bezier<D>> as_bezier(const BSpline<D>& c) {
 template <int D>
 double ulps_between(const Vec<D>& a, const Vec<D>& exact, double magnitude) {
   const double largest = std::max(magnitude, max_abs(exact));
-  const double ulp = std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest;
-  return norm(a - exact) / ulp;
+  return norm(a - exact) / ulp_of(largest);
 }
 
 // from_occt(to_occt(c)) holds c's degree, poles, weights and the knots of its domain bit for
@@ -126,7 +137,7 @@ bool same_after_round_trip(const BSpline<D>& c, const BSpline<D>& back) {
     return false;
   const auto& u = c.knots();
   const double largest = std::max(std::fabs(u.front()), std::fabs(u.back()));
-  const double allowed = 4 * (std::nextafter(largest, std::numeric_limits<double>::infinity()) - largest);
+  const double allowed = 4 * ulp_of(largest);
   const Domain d = c.domain();
   for (std::size_t i = 0; i < u.size(); ++i) {
     const bool inside = u[i] >= d.first && u[i] <= d.last;
@@ -180,9 +191,8 @@ CurveResult check_curve(const std::string& name, const Curve& c, const VerifyOpt
   std::optional<Bezier<2>> planar;
   if constexpr (D == 2) {
     if (!c.is_rational()) planar = as_bezier(c);
-    const double length = c.domain().length();
-    r.inflections = compare_roots(inflections(c), cgal::exact_inflections(c), length);
-    r.curvature_extrema = compare_roots(curvature_extrema(c), cgal::exact_curvature_extrema(c), length);
+    r.inflections = compare_roots(inflections(c), cgal::exact_inflections(c), c.domain());
+    r.curvature_extrema = compare_roots(curvature_extrema(c), cgal::exact_curvature_extrema(c), c.domain());
   }
   for (const auto& [a, b] : spans) {
     const double h = b - a;
@@ -340,24 +350,28 @@ std::vector<Check> summarize(const std::vector<CurveResult>& results) {
   }
   arrangement.ok = arrangement.max_abs == 0;
   checks.push_back(arrangement);
-  // The finders' tolerance, 1e-14 of the domain length (curve_features.hpp); n counts roots.
+  // Within the finders' tolerance (1e-14 of the domain's length, or 2 ulps of its far end);
+  // n counts roots, max rel is relative to the length.
   const auto feature_check = [&](const std::string& what, CurveResult::Features CurveResult::*member) {
     Check c{what, 0, 0, 0, 0, 1e-14, true, {}};
+    double worst = 0;
     for (const auto& r : results) {
       const auto& f = r.*member;
       if (!f.compared) continue;
       c.n += f.roots;
-      if (!f.same_count || f.rel > c.max_rel) {
-        if (c.worst.empty() || !f.same_count)
-          c.worst = f.same_count ? fmt::format("{} (degree {}): {:.3g} of the domain", r.name, r.degree, f.rel)
-                                 : fmt::format("{} (degree {}): not as many roots as exact", r.name, r.degree);
+      if (!f.same_count) {
+        if (c.ok) c.worst = fmt::format("{} (degree {}): not as many roots as exact", r.name, r.degree);
+        c.ok = false;
+      } else if (c.ok && f.of_tolerance > worst) {
+        c.worst = fmt::format("{} (degree {}): {:.3g} of the domain, {:.3g} of the tolerance", r.name, r.degree,
+                              f.rel, f.of_tolerance);
       }
-      if (!f.same_count) c.ok = false;
+      worst = std::max(worst, f.of_tolerance);
       c.max_abs = std::max(c.max_abs, f.abs);
       c.max_rel = std::max(c.max_rel, f.rel);
       c.max_ulps = std::max(c.max_ulps, f.ulps);
     }
-    c.ok = c.ok && c.max_rel <= 1e-14;
+    c.ok = c.ok && worst <= 1;
     checks.push_back(c);
   };
   feature_check("kernel inflections vs exact (planar, roots)", &CurveResult::inflections);
