@@ -16,7 +16,11 @@
 // a bracket grown around the root until that sign changes, then bisection. Near a root of
 // multiplicity m that sign is reliable to about eps^(2/m) of the parameter range; the
 // tolerance is met wherever it is reliable (checked against CGAL's exact roots,
-// tests/test_cgal_features.cpp).
+// tests/test_cgal_features.cpp). Known limit: the refinement moves roots but cannot add or
+// remove them, and for rational curves whose weights differ by more than about 1e3 the
+// coefficients of the rational bracket (degree 8p - 6) lose their signs to rounding, so a
+// curvature extremum can be missed or put at a knot (seen on 5 of 40 random curves with
+// weights from 1e-3 to 1e3; none with weights from 1/4 to 4).
 #pragma once
 
 #include <vector>
