@@ -23,26 +23,46 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-// A polynomial in Bernstein form with, for each coefficient, the sum of the magnitudes of
-// the terms it was computed from: its rounding error is a small multiple of eps times that.
+// A polynomial in Bernstein form, its coefficients in double-double, with, for each
+// coefficient, the sum of the magnitudes of the terms it was computed from: its rounding
+// error is a small multiple of eps^2 times that. In doubles (eps times that) the
+// coefficients of a high-degree feature polynomial lose their signs where the curve is
+// nearly singular: a near-cusp's curvature extremum went missing on a degree-21 rational
+// curve, and others moved by 1e-2 in t.
 struct Bernstein {
-  std::vector<double> c;
+  std::vector<DoubleDouble> c;
   std::vector<double> mag;
   int degree() const { return static_cast<int>(c.size()) - 1; }
 };
 
-// (f g)_k = sum_{i+j=k} C(m,i) C(n,j) / C(m+n,k) f_i g_j (Farouki and Rajan 1988, eq. 7).
+// C(n, 0..n) in double-double: each step c (n - k + 1) / k has a relative error of a few
+// eps^2, so the binomials of degree 200 are good to about 1e-29.
+std::vector<DoubleDouble> binomials(int n) {
+  std::vector<DoubleDouble> b{DoubleDouble(1.0)};
+  for (int k = 1; k <= n; ++k)
+    b.push_back(b.back() * DoubleDouble(static_cast<double>(n - k + 1)) / DoubleDouble(static_cast<double>(k)));
+  return b;
+}
+
+// (f g)_k = sum_{i+j=k} C(m,i) C(n,j) / C(m+n,k) f_i g_j (Farouki and Rajan 1988, eq. 7):
+// summed in the scaled basis (C(m,i) f_i times C(n,j) g_j), divided by C(m+n,k) once.
 Bernstein product(const Bernstein& f, const Bernstein& g) {
   const int m = f.degree(), n = g.degree();
-  Bernstein r{std::vector<double>(static_cast<std::size_t>(m + n + 1), 0.0),
+  const auto bm = binomials(m), bn = binomials(n), bmn = binomials(m + n);
+  std::vector<DoubleDouble> fs(f.c.size()), gs(g.c.size());
+  for (std::size_t i = 0; i < fs.size(); ++i) fs[i] = bm[i] * f.c[i];
+  for (std::size_t j = 0; j < gs.size(); ++j) gs[j] = bn[j] * g.c[j];
+  Bernstein r{std::vector<DoubleDouble>(static_cast<std::size_t>(m + n + 1)),
               std::vector<double>(static_cast<std::size_t>(m + n + 1), 0.0)};
-  for (int i = 0; i <= m; ++i)
-    for (int j = 0; j <= n; ++j) {
-      const auto k = static_cast<std::size_t>(i + j);
-      const double w = binomial(m, i) * binomial(n, j) / binomial(m + n, i + j);
-      r.c[k] += w * f.c[static_cast<std::size_t>(i)] * g.c[static_cast<std::size_t>(j)];
-      r.mag[k] += w * f.mag[static_cast<std::size_t>(i)] * g.mag[static_cast<std::size_t>(j)];
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    for (std::size_t j = 0; j < gs.size(); ++j) {
+      r.c[i + j] += fs[i] * gs[j];
+      r.mag[i + j] += bm[i].hi * bn[j].hi * f.mag[i] * g.mag[j];
     }
+  for (std::size_t k = 0; k < r.c.size(); ++k) {
+    r.c[k] = r.c[k] / bmn[k];
+    r.mag[k] /= bmn[k].hi;
+  }
   return r;
 }
 
@@ -50,7 +70,7 @@ Bernstein product(const Bernstein& f, const Bernstein& g) {
 Bernstein combine(const Bernstein& a, double s, const Bernstein& b) {
   Bernstein r = a;
   for (std::size_t k = 0; k < r.c.size(); ++k) {
-    r.c[k] += s * b.c[k];
+    r.c[k] += DoubleDouble(s) * b.c[k];
     r.mag[k] += std::fabs(s) * b.mag[k];
   }
   return r;
@@ -61,7 +81,7 @@ Bernstein derivative(const Bernstein& f) {
   const int m = f.degree();
   Bernstein r;
   for (std::size_t i = 0; i + 1 < f.c.size(); ++i) {
-    r.c.push_back(m * (f.c[i + 1] - f.c[i]));
+    r.c.push_back(DoubleDouble(static_cast<double>(m)) * (f.c[i + 1] - f.c[i]));
     r.mag.push_back(m * (f.mag[i + 1] + f.mag[i]));
   }
   return r;
@@ -76,26 +96,25 @@ std::pair<Bernstein, Bernstein> hodograph_coordinates(const Bezier<2>& curve) {
   for (const auto& p : P) big = std::fmax(big, max_abs(p));
   if (!(big > 0)) return {};
   const int e1 = std::ilogb(big);
-  std::vector<Vec2> d;
+  std::vector<std::array<DoubleDouble, 2>> d;  // the differences, exactly
   double dbig = 0;
   for (std::size_t i = 0; i + 1 < P.size(); ++i) {
-    Vec2 q;
-    for (std::size_t j = 0; j < 2; ++j)
-      q[j] = std::ldexp(P[i + 1][j], -e1) - std::ldexp(P[i][j], -e1);
+    std::array<DoubleDouble, 2> q;
+    for (std::size_t j = 0; j < 2; ++j) {
+      q[j] = dd::two_sum(std::ldexp(P[i + 1][j], -e1), -std::ldexp(P[i][j], -e1));
+      dbig = std::fmax(dbig, std::fabs(q[j].hi));
+    }
     d.push_back(q);
-    dbig = std::fmax(dbig, max_abs(q));
   }
   if (!(dbig > 0)) return {};
   const int e2 = std::ilogb(dbig);
   Bernstein x, y;
   for (const auto& q : d) {
-    x.c.push_back(std::ldexp(q[0], -e2));
-    y.c.push_back(std::ldexp(q[1], -e2));
+    x.c.push_back({std::ldexp(q[0].hi, -e2), std::ldexp(q[0].lo, -e2)});
+    y.c.push_back({std::ldexp(q[1].hi, -e2), std::ldexp(q[1].lo, -e2)});
   }
-  x.mag = x.c;
-  y.mag = y.c;
-  for (auto& v : x.mag) v = std::fabs(v);
-  for (auto& v : y.mag) v = std::fabs(v);
+  for (Bernstein* f : {&x, &y})
+    for (const auto& v : f->c) f->mag.push_back(std::fabs(v.hi));
   return {x, y};
 }
 
@@ -111,8 +130,10 @@ struct Homogeneous {
 Homogeneous homogeneous_coordinates(const Bezier<2>& curve) {
   const auto& P = curve.poles();
   double big = 0, wbig = 0;
+  std::vector<std::array<DoubleDouble, 2>> q;  // P - P0, exactly
   for (std::size_t i = 0; i < P.size(); ++i) {
-    big = std::fmax(big, max_abs(P[i] - P[0]));
+    q.push_back({dd::two_sum(P[i][0], -P[0][0]), dd::two_sum(P[i][1], -P[0][1])});
+    big = std::fmax(big, std::fmax(std::fabs(q.back()[0].hi), std::fabs(q.back()[1].hi)));
     wbig = std::fmax(wbig, curve.weight(static_cast<int>(i)));
   }
   if (!(big > 0)) return {};
@@ -120,15 +141,14 @@ Homogeneous homogeneous_coordinates(const Bezier<2>& curve) {
   Homogeneous h;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const double w = std::ldexp(curve.weight(static_cast<int>(i)), -ew);
-    const Vec2 q = P[i] - P[0];
-    h.x.c.push_back(w * std::ldexp(q[0], -e));
-    h.y.c.push_back(w * std::ldexp(q[1], -e));
-    h.w.c.push_back(w);
+    for (std::size_t j = 0; j < 2; ++j) {
+      const DoubleDouble v = DoubleDouble(w) * DoubleDouble(std::ldexp(q[i][j].hi, -e), std::ldexp(q[i][j].lo, -e));
+      (j == 0 ? h.x : h.y).c.push_back(v);
+    }
+    h.w.c.push_back(DoubleDouble(w));
   }
-  for (Bernstein* f : {&h.x, &h.y, &h.w}) {
-    f->mag = f->c;
-    for (auto& v : f->mag) v = std::fabs(v);
-  }
+  for (Bernstein* f : {&h.x, &h.y, &h.w})
+    for (const auto& v : f->c) f->mag.push_back(std::fabs(v.hi));
   return h;
 }
 
@@ -157,15 +177,19 @@ Bernstein rational_curvature_derivative_numerator(const Homogeneous& h) {
   return combine(product(growth, speed2), -3.0, product(product(det, h.w), tangential));
 }
 
-// Coefficients below their rounding bound become 0; true when all of them do.
+// True when every coefficient is below its rounding bound in doubles, 8 (degree + 8) eps
+// times its magnitude (a piece straight, or of constant curvature, to the rounding of a
+// double computation: it carries no sign); otherwise the coefficients below that bound in
+// double-double, eps^2 instead of eps, become 0.
 bool snap_to_zero(Bernstein& f) {
   const double k = 8.0 * (f.degree() + 8) * eps;
-  bool all_zero = true;
-  for (std::size_t i = 0; i < f.c.size(); ++i) {
-    if (std::fabs(f.c[i]) <= k * f.mag[i]) f.c[i] = 0.0;
-    if (f.c[i] != 0.0) all_zero = false;
-  }
-  return all_zero;
+  bool all_small = true;
+  for (std::size_t i = 0; i < f.c.size(); ++i)
+    if (std::fabs(f.c[i].hi) > k * f.mag[i]) all_small = false;
+  if (all_small) return true;
+  for (std::size_t i = 0; i < f.c.size(); ++i)
+    if (std::fabs(f.c[i].hi) <= k * eps * f.mag[i]) f.c[i] = DoubleDouble();
+  return false;
 }
 
 // x'y'' - y'x'', degree 2p - 3 (p >= 2); det(H, H', H'') when rational. Empty for a point.
@@ -197,22 +221,25 @@ Bernstein curvature_derivative_numerator(const Bezier<2>& curve) {
 }
 
 int sign(double v) { return (v > 0) - (v < 0); }
+int sign(const DoubleDouble& v) { return sign(v.hi); }  // normalised: hi carries the sign
 
-int first_sign(const std::vector<double>& b) {
-  for (double v : b)
-    if (v != 0) return sign(v);
+using Coefficients = std::vector<DoubleDouble>;
+
+int first_sign(const Coefficients& b) {
+  for (const auto& v : b)
+    if (sign(v) != 0) return sign(v);
   return 0;
 }
 
-int last_sign(const std::vector<double>& b) {
+int last_sign(const Coefficients& b) {
   for (auto it = b.rbegin(); it != b.rend(); ++it)
-    if (*it != 0) return sign(*it);
+    if (sign(*it) != 0) return sign(*it);
   return 0;
 }
 
-int sign_variations(const std::vector<double>& b) {
+int sign_variations(const Coefficients& b) {
   int count = 0, previous = 0;
-  for (double v : b) {
+  for (const auto& v : b) {
     const int s = sign(v);
     if (s == 0) continue;
     if (previous != 0 && s != previous) ++count;
@@ -221,15 +248,16 @@ int sign_variations(const std::vector<double>& b) {
   return count;
 }
 
-double value_at(std::vector<double> q, double r) {
+// de Casteljau in double-double at r.
+DoubleDouble value_at(Coefficients q, double r) {
   for (std::size_t level = 1; level < q.size(); ++level)
-    for (std::size_t i = 0; i + level < q.size(); ++i) q[i] = (1 - r) * q[i] + r * q[i + 1];
+    for (std::size_t i = 0; i + level < q.size(); ++i) q[i] = q[i] + DoubleDouble(r) * (q[i + 1] - q[i]);
   return q[0];
 }
 
 // The one sign change in (a, c) (one sign variation of b): bisection until the bracket is
 // at most tol wide, or cannot shrink in doubles.
-double bisect(const std::vector<double>& b, double a, double c, double tol) {
+double bisect(const Coefficients& b, double a, double c, double tol) {
   const int sa = first_sign(b);
   double lo = a, hi = c;
   while (hi - lo > tol) {
@@ -244,8 +272,7 @@ double bisect(const std::vector<double>& b, double a, double c, double tol) {
 
 // Appends the parameters in (a, c) where the polynomial with coefficients b over [a, c]
 // changes sign, in increasing order.
-void isolate(const std::vector<double>& b, double a, double c, double tol,
-             std::vector<double>& roots) {
+void isolate(const Coefficients& b, double a, double c, double tol, std::vector<double>& roots) {
   const int v = sign_variations(b);
   if (v == 0) return;
   if (v == 1) {
@@ -260,7 +287,7 @@ void isolate(const std::vector<double>& b, double a, double c, double tol,
   }
   const auto [left, right] = detail::de_casteljau_split(b, 0.5);
   isolate(left, a, m, tol, roots);
-  if (left.back() == 0.0 && last_sign(left) != 0 && last_sign(left) != first_sign(right))
+  if (sign(left.back()) == 0 && last_sign(left) != 0 && last_sign(left) != first_sign(right))
     roots.push_back(m);  // an exact root on the split
   isolate(right, m, c, tol, roots);
 }
@@ -369,6 +396,35 @@ void refine(std::vector<double>& roots, double a, double c, double tol, const Si
   }
 }
 
+// Sign changes closer together than tol count by parity (curve_features.hpp): each run of
+// roots with gaps of at most tol becomes its middle one when it is odd, nothing when even.
+// Double-double noise splits a multiple root into such a run (a cusp's triple extremum into
+// three roots 4e-15 apart).
+void merge_clusters(std::vector<double>& roots, double tol) {
+  std::vector<double> merged;
+  for (std::size_t i = 0; i < roots.size();) {
+    std::size_t j = i;
+    while (j + 1 < roots.size() && roots[j + 1] - roots[j] <= tol) ++j;
+    if ((j - i) % 2 == 0) merged.push_back(roots[i + (j - i) / 2]);
+    i = j + 1;
+  }
+  roots = std::move(merged);
+}
+
+// The roots of one piece [a, c] refined and merged; those within tol of an end are the
+// end's (a Bézier curve's ends are never reported, a knot's change is reported at the knot),
+// so they leave the list and flip the sign on that side: a feature exactly at a knot (the
+// ellipse's vertices) comes out as the knot, not as noise 1e-15 inside a piece.
+void settle(SignChanges& s, double a, double c, double tol, const SignAt& sign_at) {
+  refine(s.roots, a, c, tol, sign_at);
+  merge_clusters(s.roots, tol);
+  const auto near_start = std::count_if(s.roots.begin(), s.roots.end(), [&](double r) { return r - a <= tol; });
+  const auto near_end = std::count_if(s.roots.begin(), s.roots.end(), [&](double r) { return c - r <= tol; });
+  if (near_start % 2 == 1) s.start_sign = -s.start_sign;
+  if (near_end % 2 == 1) s.end_sign = -s.end_sign;
+  std::erase_if(s.roots, [&](double r) { return r - a <= tol || c - r <= tol; });
+}
+
 double checked_tolerance(double tolerance, const Domain& d) {
   if (tolerance == -1) {
     // 1e-14 of the length, or 2 ulps of the domain's far end where that is more: a parameter
@@ -390,9 +446,9 @@ Bernstein feature_polynomial(const Bezier<2>& curve, Feature kind) {
 std::vector<double> bezier_features(const Bezier<2>& curve, double tolerance, Feature kind) {
   const double tol = checked_tolerance(tolerance, curve.domain());
   if (curve.degree() < 2) return {};
-  std::vector<double> roots = sign_changes(feature_polynomial(curve, kind), 0.0, 1.0, tol).roots;
-  refine(roots, 0.0, 1.0, tol, accurate_sign(curve, kind));
-  return roots;
+  SignChanges s = sign_changes(feature_polynomial(curve, kind), 0.0, 1.0, tol);
+  settle(s, 0.0, 1.0, tol, accurate_sign(curve, kind));
+  return s.roots;
 }
 
 std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, Feature kind) {
@@ -405,7 +461,7 @@ std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, 
   const SignAt sign_at = accurate_sign(curve, kind);
   for (const auto& piece : decompose_to_bezier(curve)) {
     SignChanges s = sign_changes(feature_polynomial(piece.curve, kind), piece.first, piece.last, tol);
-    refine(s.roots, piece.first, piece.last, tol, sign_at);
+    settle(s, piece.first, piece.last, tol, sign_at);
     if (s.start_sign == 0) continue;  // straight (or constant curvature): no sign
     if (carried != 0 && s.start_sign != carried) result.push_back(carried_at);
     if (first_carried == 0) first_carried = s.start_sign;
