@@ -21,6 +21,7 @@
 #include "castel/cgal/exact_bspline.hpp"
 #include "castel/error.hpp"
 #include "support.hpp"
+#include "support_bspline.hpp"
 
 using castel::Bezier;
 using castel::BSpline;
@@ -35,75 +36,20 @@ namespace {
 constexpr int max_degree = 25;
 constexpr int max_order = 3;
 
-template <int D>
-std::vector<Vec<D>> random_poles(std::mt19937& rng, std::size_t count) {
-  // As test::random_scaled_bezier: a box of size 10^[-2, 3] up to twice its size away.
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_real_distribution<double> exponent(-2.0, 3.0);
-  const double size = std::pow(10.0, exponent(rng));
-  Vec<D> centre;
-  for (int c = 0; c < D; ++c) centre[c] = 2 * size * unit(rng);
-  std::vector<Vec<D>> poles(count);
-  for (auto& p : poles)
-    for (int c = 0; c < D; ++c) p[c] = centre[c] + size * unit(rng);
-  return poles;
-}
-
-std::vector<double> random_weights(std::mt19937& rng, std::size_t count) {
-  std::uniform_real_distribution<double> log_w(std::log(0.25), std::log(4.0));
-  std::vector<double> w(count);
-  for (auto& x : w) x = std::exp(log_w(rng));
-  return w;
-}
-
-/// A random curve of degree p: clamped or not, 1..4 distinct interior knots of random
-/// multiplicity 1..p (sometimes p + 1, a break), knot gaps in [1/4, 1] of a scale 10^[-1, 1]
-/// (2^[-3, 3] and multiples of 1/64 above degree 10) from an offset up to twice that scale; or periodic (stored unwrapped) with knot gaps
-/// that are multiples of 1/2, so that the period repeats exactly.
-template <int D>
-BSpline<D> random_bspline(std::mt19937& rng, int p, bool rational, bool periodic) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto P = static_cast<std::size_t>(p);
-  if (periodic) {
-    const std::size_t m = P + 1 + rng() % 3;  // distinct poles
-    std::vector<double> gaps(m);
-    for (auto& g : gaps) g = 0.5 * static_cast<double>(1 + rng() % 4);
-    std::vector<double> knots{std::floor(8 * unit(rng)) - 4};
-    while (knots.size() < m + 2 * P + 1) knots.push_back(knots.back() + gaps[(knots.size() - 1) % m]);
-    std::vector<Vec<D>> poles = random_poles<D>(rng, m);
-    for (std::size_t i = 0; i < P; ++i) poles.push_back(poles[i]);
-    std::vector<double> w;
-    if (rational) {
-      w = random_weights(rng, m);
-      for (std::size_t i = 0; i < P; ++i) w.push_back(w[i]);
-    }
-    return BSpline<D>(p, std::move(knots), std::move(poles), std::move(w), true);
-  }
-  // Full-mantissa knots make the exact rationals long (their denominators multiply up to
-  // p^2 / 2 knot differences), so above degree 10 the gaps are short dyadic fractions.
-  const bool dyadic = p > 10;
-  const double scale = dyadic ? std::ldexp(1.0, static_cast<int>(rng() % 7) - 3)
-                              : std::pow(10.0, 2 * unit(rng) - 1);
-  auto gap = [&] {
-    return dyadic ? scale * static_cast<double>(16 + rng() % 49) / 64
-                  : scale * (0.25 + 0.75 * unit(rng));
-  };
-  const bool clamped = rng() % 2 == 0;
-  std::vector<double> knots{dyadic ? scale * std::floor(8 * unit(rng) - 4)
-                                   : scale * (4 * unit(rng) - 2)};
-  for (std::size_t i = 0; i < P; ++i) knots.push_back(clamped ? knots.back() : knots.back() + gap());
-  const int interior = 1 + static_cast<int>(rng() % 4);
-  for (int k = 0; k < interior; ++k) {
-    const double u = knots.back() + gap();
-    int mult = 1 + static_cast<int>(rng() % P);
-    if (rng() % 8 == 0) mult = p + 1;
-    for (int r = 0; r < mult; ++r) knots.push_back(u);
-  }
-  knots.push_back(knots.back() + gap());
-  for (std::size_t i = 0; i < P; ++i) knots.push_back(clamped ? knots.back() : knots.back() + gap());
-  const std::size_t n = knots.size() - P - 1;
-  std::vector<double> w = rational ? random_weights(rng, n) : std::vector<double>{};
-  return BSpline<D>(p, std::move(knots), random_poles<D>(rng, n), std::move(w));
+/// The random curves here: clamped or not, with 1..4 interior knots of every multiplicity up
+/// to a break; short dyadic knots above degree 10 (full-mantissa ones make the exact
+/// rationals long), and at every degree when periodic (1..3 spans more than the degree),
+/// whose knot intervals must repeat exactly for its ends to meet exactly.
+castel::test::RandomBSpline random_options(bool rational, bool periodic) {
+  using Knots = castel::test::RandomBSpline::Knots;
+  castel::test::RandomBSpline o;
+  o.rational = rational;
+  o.periodic = periodic;
+  o.knots = periodic ? Knots::dyadic : Knots::dyadic_above_degree_10;
+  o.breaks = true;
+  o.min_spans = periodic ? 1 : 2;
+  o.max_spans = periodic ? 3 : 5;
+  return o;
 }
 
 /// The ends of the domain, every interior knot, and random parameters inside.
@@ -181,7 +127,7 @@ template <int D>
 void measure_kernel(std::mt19937& rng, bool rational, bool periodic, Worst& worst) {
   for (int p = 1; p <= max_degree; ++p)
     for (int c = 0; c < (p <= 10 ? 3 : 1); ++c) {
-      const BSpline<D> s = random_bspline<D>(rng, p, rational, periodic);
+      const BSpline<D> s = castel::test::random_bspline<D>(rng, p, random_options(rational, periodic));
       const double ratio = castel::test::weight_ratio(s.weights());
       for (double t : test_parameters(s, rng, 4))
         for (Side side : {Side::left, Side::right}) {
@@ -339,7 +285,7 @@ BOOST_AUTO_TEST_CASE(periodic_ends_meet) {
   std::mt19937 rng(5u);
   for (int p = 1; p <= 6; ++p)
     for (bool rational : {false, true}) {
-      const BSpline<2> c = random_bspline<2>(rng, p, rational, true);
+      const BSpline<2> c = castel::test::random_bspline<2>(rng, p, random_options(rational, true));
       const castel::Domain dom = c.domain();
       const auto a = exact_derivatives(c, dom.first, p - 1, Side::right);
       const auto b = exact_derivatives(c, dom.last, p - 1, Side::left);
@@ -373,7 +319,7 @@ BOOST_AUTO_TEST_CASE(degree_25_with_30_spans) {
   knots.resize(knots.size() + static_cast<std::size_t>(p), spans / 8.0);
   std::mt19937 rng(25u);
   const std::size_t n = knots.size() - static_cast<std::size_t>(p) - 1;
-  const BSpline<3> c(p, knots, random_poles<3>(rng, n), random_weights(rng, n));
+  const BSpline<3> c(p, knots, castel::test::random_poles<3>(rng, n), castel::test::random_weights(rng, n));
   const auto start = std::chrono::steady_clock::now();
   double worst = 0;
   for (int i = 0; i < 100; ++i) {

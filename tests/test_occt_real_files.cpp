@@ -36,6 +36,7 @@
 #include "castel/bspline.hpp"
 #include "castel/error.hpp"
 #include "castel/occt/bspline_conversion.hpp"
+#include "support_bspline.hpp"
 #include "support_files.hpp"
 #include "support_occt.hpp"
 
@@ -409,32 +410,20 @@ BOOST_AUTO_TEST_CASE(occt_misc_samples_agree_with_geom_bspline_curve) {
   for (const auto& f : cad_files(folder)) check_file(f);
 }
 
-// Random curves of every degree OCCT takes, 1 to 25, rational and not, with interior knots
-// of every multiplicity up to the degree, poles in boxes of size 10^[-2, 3] up to twice their
-// size from the origin: the same limits as the real files.
+// Random curves of every degree OCCT takes, 1 to 25, rational and not (test::random_bspline):
+// clamped, 1..4 spans, interior knots of every multiplicity up to the degree (C0 at most:
+// OCCT holds no break), poles in boxes of size 10^[-2, 3] up to twice their size from the
+// origin: the same limits as the real files.
 BOOST_AUTO_TEST_CASE(random_curves_of_degree_1_to_25_agree_with_geom_bspline_curve) {
   std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-2.0, 3.0), log_w(std::log(0.25), std::log(4.0));
   FileReport report;
   std::size_t index = 0;
   for (int p = 1; p <= 25; ++p)
-    for (int rational = 0; rational <= 1; ++rational) {
-      std::vector<double> knots(static_cast<std::size_t>(p) + 1, 0.0);
-      const int spans = 1 + static_cast<int>(rng() % 4);
-      for (int j = 1; j < spans; ++j) {
-        const int m = 1 + static_cast<int>(rng() % static_cast<unsigned>(p));  // up to p: C0 at most
-        knots.insert(knots.end(), static_cast<std::size_t>(m), static_cast<double>(j) / spans + 0.01 * unit(rng));
-      }
-      knots.insert(knots.end(), static_cast<std::size_t>(p) + 1, 1.0);
-      const std::size_t n = knots.size() - static_cast<std::size_t>(p) - 1;
-      const double size = std::pow(10.0, exponent(rng));
-      const Vec3 centre{{2 * size * unit(rng), 2 * size * unit(rng), 2 * size * unit(rng)}};
-      std::vector<Vec3> poles(n);
-      for (auto& P : poles) P = centre + Vec3{{size * unit(rng), size * unit(rng), size * unit(rng)}};
-      std::vector<double> weights;
-      if (rational == 1)
-        for (std::size_t i = 0; i < n; ++i) weights.push_back(std::exp(log_w(rng)));
-      check_curve(occt::to_occt(BSpline<3>(p, knots, poles, weights)), ++index, report);
+    for (bool rational : {false, true}) {
+      test::RandomBSpline options;
+      options.rational = rational;
+      options.ends = test::RandomBSpline::Ends::clamped;
+      check_curve(occt::to_occt(test::random_bspline<3>(rng, p, options)), ++index, report);
     }
   BOOST_TEST_MESSAGE("random curves: " << report.curves << " curves, " << report.samples
                      << " samples; worst error / size D0..D3: castel-OCCT " << format_worst(report.castel_occt)

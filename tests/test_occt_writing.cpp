@@ -32,6 +32,7 @@
 #include "castel/occt/file_writing.hpp"
 #include "castel/occt/model.hpp"
 #include "support.hpp"
+#include "support_bspline.hpp"
 
 // Curve documents written as STEP, IGES and BREP and read back with OCCT's own readers:
 // every pole, weight and knot comes back bit for bit, wires come back as wires.
@@ -128,56 +129,26 @@ BSpline<3> lifted(const Bezier<D>& c) {
   return lifted(BSpline<D>(c.degree(), knots, c.poles(), c.weights()));
 }
 
-// Random B-splines: poles in [-10, 10]^D, knot steps in [0.1, 2], interior multiplicities
-// 1 .. degree, weights in [0.2, 5]; clamped, unclamped or periodic (knots that are not
-// integers: OCCT's periodic form would not rebuild them exactly; castel's files hold them).
+// Random B-splines (test::random_bspline) of one kind: clamped (0), unclamped (1) or
+// periodic (2); interior knots of multiplicity 1 .. degree (OCCT holds no break), weights
+// in [0.2, 5]. Decimal knots: a periodic curve's knots outside its period are then sums
+// rounded, which OCCT's periodic form would not rebuild exactly; castel's files hold them.
 template <int D>
 BSplineSource<D> random_bspline(std::mt19937& rng, int degree, bool rational, int kind) {
-  std::uniform_real_distribution<double> unit(-10, 10), step(0.1, 2), weight(0.2, 5);
-  std::uniform_int_distribution<int> extra(0, 4), mult(1, degree);
-  const std::size_t p1 = static_cast<std::size_t>(degree) + 1;
-  BSplineSource<D> s;
-  s.degree = degree;
-  if (kind == 2) {
-    // Knot steps that repeat with the period: u_j+1 = u_j + step_(j mod m), from u_0 = -1/3.
-    const std::size_t m = p1 + static_cast<std::size_t>(extra(rng));
-    std::vector<double> steps(m);
-    for (auto& d : steps) d = step(rng);
-    s.knots.push_back(-1.0 / 3);
-    for (std::size_t j = 0; j + 1 < m + 2 * p1 - 1; ++j) s.knots.push_back(s.knots.back() + steps[j % m]);
-    s.poles.resize(m);
-    for (auto& v : s.poles)
-      for (int j = 0; j < D; ++j) v[j] = unit(rng);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(degree); ++i) s.poles.push_back(s.poles[i]);
-    if (rational) {
-      for (std::size_t i = 0; i < m; ++i) s.weights.push_back(weight(rng));
-      for (std::size_t i = 0; i < static_cast<std::size_t>(degree); ++i) s.weights.push_back(s.weights[i]);
-    }
-    s.periodic = true;
-    return s;
-  }
-  std::vector<double> interior;
-  for (int k = extra(rng), i = 0; i < k; ++i) {
-    const double u = (interior.empty() ? 1.0 / 3 : interior.back()) + step(rng);
-    interior.insert(interior.end(), static_cast<std::size_t>(mult(rng)), u);
-  }
-  const double end = (interior.empty() ? 1.0 / 3 : interior.back()) + step(rng);
-  s.knots.assign(p1, 0.1);
-  if (kind == 1)  // unclamped: steps down to the left of knots[degree]
-    for (std::size_t i = p1 - 1; i-- > 0;) s.knots[i] = s.knots[i + 1] - step(rng);
-  s.knots.insert(s.knots.end(), interior.begin(), interior.end());
-  s.knots.push_back(end);
-  for (std::size_t i = 1; i < p1; ++i) s.knots.push_back(kind == 1 ? s.knots.back() + step(rng) : end);
-  s.poles.resize(s.knots.size() - p1);
-  for (auto& v : s.poles)
-    for (int j = 0; j < D; ++j) v[j] = unit(rng);
-  if (rational)
-    for (std::size_t i = 0; i < s.poles.size(); ++i) s.weights.push_back(weight(rng));
-  return s;
+  using Options = test::RandomBSpline;
+  Options o;
+  o.rational = rational;
+  o.periodic = kind == 2;
+  o.ends = kind == 1 ? Options::Ends::unclamped : Options::Ends::clamped;
+  o.max_spans = 5;
+  o.weights = {0.2, 5};
+  const BSpline<D> c = test::random_bspline<D>(rng, degree, o);
+  return {c.degree(), c.knots(), c.poles(), c.weights(), c.is_periodic()};
 }
 
 // A document of every degree 1..25 (clamped, unclamped, periodic; rational or not) and a
-// few Beziers, with the awkward reals 1/3, 0.1, 1e-300 and -5e-324 among the poles.
+// few Beziers (test::random_scaled_bezier, whose weights are > 0), with the awkward reals
+// 1/3, 0.1, 1e-300 and -5e-324 among the B-splines' poles.
 template <int D>
 DocumentOf<D> random_document(std::mt19937& rng) {
   DocumentOf<D> doc;
@@ -191,15 +162,10 @@ DocumentOf<D> random_document(std::mt19937& rng) {
     }
     doc.curves.emplace_back(std::string(1, 'b').append(std::to_string(degree)), s);
   }
-  std::uniform_real_distribution<double> unit(-1, 1);
   for (int degree : {1, 2, 7, 25}) {
-    BezierSource<D> s;
-    s.poles.resize(static_cast<std::size_t>(degree) + 1);
-    for (auto& v : s.poles)
-      for (int j = 0; j < D; ++j) v[j] = unit(rng);
-    if (degree % 2 == 0)
-      for (int i = 0; i <= degree; ++i) s.weights.push_back(0.5 + unit(rng) * unit(rng));
-    doc.curves.emplace_back(std::string(1, 'z').append(std::to_string(degree)), s);
+    const Bezier<D> b = test::random_scaled_bezier<D>(rng, degree, degree % 2 == 0);
+    doc.curves.emplace_back(std::string(1, 'z').append(std::to_string(degree)),
+                            BezierSource<D>{b.poles(), b.weights()});
   }
   return doc;
 }
