@@ -353,5 +353,7 @@ BOOST_AUTO_TEST_CASE(near_cusp_extremum_of_a_rational_piece, *boost::unit_test::
   const Params exact = exact_curvature_extrema(piece);
   BOOST_TEST_REQUIRE(exact.size() == 5u);
   BOOST_TEST(std::fabs(exact[4] - 0.86) <= 0.01);  // the near cusp
-  check_agree(castel::curvature_extrema(piece), exact, 1e-14);
+  const Params kernel = castel::curvature_extrema(piece);
+  BOOST_TEST(kernel.size() == exact.size());  // not REQUIRE: an abort is no expected failure
+  if (kernel.size() == exact.size()) check_agree(kernel, exact, 1e-14);
 }
