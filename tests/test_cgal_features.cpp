@@ -236,11 +236,10 @@ const Comparison& random_comparison() {
 }
 
 // Same count on every curve. The worst distance (in ulps and in tolerances) and the slowest
-// exact computation by degree are reported, not asserted. One known miss (a kernel defect,
-// not a tolerance: near_cusp_extremum_of_a_rational_piece below): curve pair 319, the
-// rational B-spline of degree 21 of trial 3, whose curvature extremum at t = 3.93927 in its
-// last piece the kernel does not find (19 of the 20 exact ones).
-BOOST_AUTO_TEST_CASE(kernel_counts_match_exact, *boost::unit_test::expected_failures(1)) {
+// exact computation by degree are reported, not asserted. This found a miss (curve pair 319,
+// near_cusp_extremum_of_a_rational_piece below), mended by forming the Bernstein
+// coefficients in double-double.
+BOOST_AUTO_TEST_CASE(kernel_counts_match_exact) {
   const Comparison& c = random_comparison();
   int roots = 0;
   std::vector<double> worst(26, 0.0);  // in tolerances, by degree
@@ -317,9 +316,9 @@ BOOST_AUTO_TEST_CASE(bezier_degree_9_reproducer) {
 // ratio that curve_features.hpp states as its known limit). Near t = 0.86 the curve almost
 // has a cusp (|C'| = 0.025 there, 11 at t = 0) and |kappa| peaks at about 720: a simple,
 // well separated extremum, and N, of degree 8p - 6 = 162 in the rational bracket, is tiny
-// there beside its coefficients' magnitudes. CGAL finds 5 extrema, the kernel the first 4.
-// Kept as the kernel's target; expected to fail until the finder sees it.
-BOOST_AUTO_TEST_CASE(near_cusp_extremum_of_a_rational_piece, *boost::unit_test::expected_failures(1)) {
+// there beside its coefficients' magnitudes. CGAL finds 5 extrema; the kernel found the first
+// 4 while it formed the Bernstein coefficients in doubles, and all 5 since double-double.
+BOOST_AUTO_TEST_CASE(near_cusp_extremum_of_a_rational_piece) {
   const std::vector<std::pair<Vec2, double>> pw{
       {Vec2{{0x1.4b5995be71bcp-2, 0x1.d1aefbac6aa7ap-2}}, 0x1.8806c55cdb1f8p-1},
       {Vec2{{0x1.c78588792b498p-3, 0x1.d4c9d9dc01b6ap-1}}, 0x1.bb8c365195e79p-1},
