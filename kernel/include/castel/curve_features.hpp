@@ -7,20 +7,19 @@
 // simple root) and refined by bisection; a root where the polynomial keeps its sign (even
 // multiplicity) is not a feature and is not reported.
 //
-// Rounding: every coefficient carries a running bound of the magnitudes it was summed from
-// (Higham, "Accuracy and Stability of Numerical Algorithms", §3.3); a coefficient below
-// 8 (degree + 8) eps times that bound is taken as 0, so a curve straight to rounding has no
-// inflection. The coefficients, formed in doubles, place an ill-conditioned root of a
-// high-degree polynomial too roughly, so each root is then refined on the sign of its
-// function computed from the curve's own derivatives in double-double (compensated de Boor):
-// a bracket grown around the root until that sign changes, then bisection. Near a root of
-// multiplicity m that sign is reliable to about eps^(2/m) of the parameter range; the
-// tolerance is met wherever it is reliable (checked against CGAL's exact roots,
-// tests/test_cgal_features.cpp). Known limit: the refinement moves roots but cannot add or
-// remove them, and for rational curves whose weights differ by more than about 1e3 the
-// coefficients of the rational bracket (degree 8p - 6) lose their signs to rounding, so a
-// curvature extremum can be missed or put at a knot (seen on 5 of 40 random curves with
-// weights from 1e-3 to 1e3; none with weights from 1/4 to 4).
+// Rounding: the coefficients are formed in double-double from the exact pole differences,
+// each with a running bound of the magnitudes it was summed from (Higham, "Accuracy and
+// Stability of Numerical Algorithms", §3.3). A piece whose every coefficient is below
+// 8 (degree + 8) eps times its bound is straight (or of constant curvature) to rounding and
+// carries no sign, so such a curve has no inflection; in other pieces only coefficients below
+// that bound times eps are taken as 0. Each root is then refined on the sign of its function
+// computed from the curve's own derivatives in double-double (compensated de Boor): a bracket
+// grown around the root until that sign changes, then bisection. Roots closer than the
+// tolerance count by parity; roots within it of a knot belong to the knot. Near a root of
+// multiplicity m the signs are reliable to about eps^(2/m) of the parameter range; the
+// tolerance is met wherever they are (checked against CGAL's exact roots,
+// tests/test_cgal_features.cpp; with weights as far apart as 1e-5 and 1e5, one random
+// rational curve in 40 had an extremum beyond it, none from 1e-3 to 1e3).
 #pragma once
 
 #include <vector>
