@@ -1,0 +1,72 @@
+#define BOOST_TEST_MODULE curve_continuity
+#include <boost/test/unit_test.hpp>
+#include <vector>
+
+#include "castel/bspline.hpp"
+#include "castel/curve_continuity.hpp"
+#include "castel/knot_insertion.hpp"
+
+using namespace castel;
+
+BOOST_AUTO_TEST_CASE(interior_knots_whatever_their_multiplicity) {
+  // A cubic with a simple knot (C2 by construction), then the same knot tripled (still the
+  // same curve: C2, G2), then a double knot at a pole that makes a corner (G0).
+  const BSpline<2> smooth(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1},
+                          {Vec2{{0, 0}}, Vec2{{1, 2}}, Vec2{{2, 2}}, Vec2{{3, 0}}, Vec2{{4, 1}}});
+  const auto simple = knot_continuity(smooth);
+  BOOST_TEST_REQUIRE(simple.size() == 1u);
+  BOOST_TEST(simple[0].t == 0.5);
+  BOOST_TEST(simple[0].multiplicity == 1);
+  BOOST_TEST(simple[0].joint.C == 2);
+  BOOST_TEST(simple[0].joint.G >= 2);
+  const auto tripled = knot_continuity(insert_knot(smooth, 0.5, 2));
+  BOOST_TEST_REQUIRE(tripled.size() == 1u);
+  BOOST_TEST(tripled[0].multiplicity == 3);
+  BOOST_TEST(tripled[0].joint.C == 2);
+  BOOST_TEST(tripled[0].joint.G == simple[0].joint.G);
+  const BSpline<2> corner(2, {0, 0, 0, 1, 1, 2, 2, 2},
+                          {Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, 0}}, Vec2{{3, 1}}, Vec2{{4, 0}}});
+  const auto c = knot_continuity(corner);
+  BOOST_TEST_REQUIRE(c.size() == 1u);
+  BOOST_TEST(c[0].joint.G == 0);
+  BOOST_TEST(c[0].joint.angle_deg == 90.0, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(seams) {
+  // A uniform periodic cubic: C2 across its seam.
+  const BSpline<2> periodic(3, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10},
+                            {Vec2{{0, 0}}, Vec2{{2, 0}}, Vec2{{3, 2}}, Vec2{{1, 3}}, Vec2{{0, 0}},
+                             Vec2{{2, 0}}, Vec2{{3, 2}}},
+                            {}, true);
+  const auto s = seam_continuity(periodic);
+  BOOST_TEST_REQUIRE(s.has_value());
+  BOOST_TEST(s->C == 2);
+  BOOST_TEST(s->G >= 2);
+  // A closed clamped triangle-like quadratic: its seam is a corner; an open curve has none.
+  const BSpline<2> closed(2, {0, 0, 0, 1, 2, 2, 2}, {Vec2{{0, 0}}, Vec2{{2, 0}}, Vec2{{1, 2}}, Vec2{{0, 0}}});
+  BOOST_TEST(seam_continuity(closed)->G == 0);
+  const BSpline<2> open(2, {0, 0, 0, 1, 1, 1}, {Vec2{{0, 0}}, Vec2{{2, 0}}, Vec2{{1, 2}}});
+  BOOST_TEST(!seam_continuity(open).has_value());
+}
+
+BOOST_AUTO_TEST_CASE(chains_respect_orientation) {
+  // (0,0) -> (1,0), then a line stored from (2,0) to (1,0) and run reversed: one straight
+  // line, G3; run as stored, its start (2,0) is 1 away: a gap.
+  const BSpline<2> first(1, {0, 0, 1, 1}, {Vec2{{0, 0}}, Vec2{{1, 0}}});
+  const BSpline<2> second(1, {0, 0, 1, 1}, {Vec2{{2, 0}}, Vec2{{1, 0}}});
+  const auto joined = chain_continuity<2>({{&first, false}, {&second, true}}, false);
+  BOOST_TEST_REQUIRE(joined.size() == 1u);
+  BOOST_TEST(joined[0].G == 3);
+  BOOST_TEST(joined[0].C == 3);  // the same speed, no higher derivatives
+  const auto gap = chain_continuity<2>({{&first, false}, {&second, false}}, false);
+  BOOST_TEST(gap[0].G == -1);
+  BOOST_TEST(gap[0].gap == 1.0);
+  // Closed: the second's end (reversed: (2,0)) back to the first's start (0,0): a gap of 2.
+  const auto loop = chain_continuity<2>({{&first, false}, {&second, true}}, true);
+  BOOST_TEST_REQUIRE(loop.size() == 2u);
+  BOOST_TEST(loop[1].gap == 2.0);
+  // Into itself reversed: a cusp, 180 degrees.
+  const auto back = chain_continuity<2>({{&first, false}, {&first, true}}, false);
+  BOOST_TEST(back[0].angle_deg == 180.0);
+  BOOST_TEST(back[0].G == 0);
+}
