@@ -471,3 +471,37 @@ BOOST_AUTO_TEST_CASE(verify_on_real_files, *boost::unit_test::precondition(caste
   }
 }
 #endif
+
+// castel analyze: every joint, knot and seam, worst first; JSON as DESIGN.md; --fail-on.
+BOOST_AUTO_TEST_CASE(analyze_the_bundled_sample) {
+  const Run text = cli("analyze");
+  BOOST_TEST(text.code == 0, text.err);
+  BOOST_TEST(text.out.find("lecture.json: 7 places: G3 0, G2 1, G1 2, G0 4, gaps 0\n") != std::string::npos, text.out);
+  // Worst first: the closing corner sill -> hood (163 degrees) heads the table.
+  BOOST_TEST(text.out.find("\n  G0   C0  joint sill -> hood") != std::string::npos, text.out);
+  const Run json = cli("analyze " + sample + " --format json");
+  BOOST_TEST(json.code == 0, json.err);
+  const auto j = nlohmann::json::parse(json.out);
+  const auto& file = j["files"][0];
+  BOOST_TEST(file["joints"].size() == 5u);  // the closed wire side_silhouette
+  for (const auto& joint : file["joints"])
+    for (const char* key : {"curves", "t", "point", "gap", "angle_deg", "speed_ratio", "curvature", "curvature_rel", "C", "G"})
+      BOOST_TEST(joint.contains(key), key);
+  BOOST_TEST(file["joints"][0]["curves"] == nlohmann::json({"sill", "hood"}));
+  BOOST_TEST(file["joints"][0]["angle_deg"].get<double>() > 160.0);
+  // The shoulder's simple knot of a cubic: C2 and G2 (its dK/ds jumps).
+  bool shoulder = false;
+  for (const auto& c : file["curves"])
+    if (c["name"] == "shoulder") {
+      shoulder = true;
+      BOOST_TEST(c["knots"].size() == 1u);
+      BOOST_TEST(c["knots"][0]["C"] == 2);
+      BOOST_TEST(c["knots"][0]["G"] == 2);
+      BOOST_TEST(c["knots"][0]["multiplicity"] == 1);
+    }
+  BOOST_TEST(shoulder);
+  BOOST_TEST(cli("analyze " + sample + " --fail-on G0").code == 0);
+  BOOST_TEST(cli("analyze " + sample + " --fail-on G1").code == 1);
+  BOOST_TEST(cli("analyze " + sample + " --preset class-a --tol-angle 0.05").code == 0);
+  BOOST_TEST(cli("analyze " + sample + " --fail-on G4").code == 2);
+}

@@ -15,6 +15,8 @@ endif()
 add_executable(castel ${CASTEL_CLI_SOURCES})
 target_link_libraries(castel PRIVATE castel::kernel castel::json CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json castel_warnings)
+# `analyze` with no FILE analyses the bundled sample.
+target_compile_definitions(castel PRIVATE CASTEL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/data/samples")
 if(TARGET castel_occt)
   target_link_libraries(castel PRIVATE castel::occt)
   target_compile_definitions(castel PRIVATE CASTEL_CLI_WITH_OCCT=1)

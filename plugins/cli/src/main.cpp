@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "castel 0.1.0");
   std::map<const CLI::App*, castel::cli::Action> actions;
-  for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert, castel::cli::add_fit
+  for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert, castel::cli::add_fit,
+                    castel::cli::add_analyze
 #if CASTEL_CLI_WITH_VERIFY
                     , castel::cli::add_verify
 #endif
