@@ -5,6 +5,10 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/test/unit_test.hpp>
 
+#include <Geom_BSplineCurve.hxx>
+#include <LocalAnalysis_CurveContinuity.hxx>
+#include <Standard_Failure.hxx>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +16,7 @@
 #include <vector>
 
 #include "castel/curve_continuity.hpp"
+#include "castel/occt/bspline_conversion.hpp"
 #include "castel/occt/model.hpp"
 #include "support_files.hpp"
 
@@ -102,4 +107,62 @@ BOOST_AUTO_TEST_CASE(every_joint_of_the_real_files, *boost::unit_test::precondit
   BOOST_TEST(total.gaps == 131);
   BOOST_TEST(total.c0_knots == 1931);
   BOOST_TEST(total.c0_knots_g1 == 1590);
+}
+
+// Against OCCT's LocalAnalysis_CurveContinuity in G1 mode, where its definitions apply: the
+// same tolerances (0.001 model units, 0.001 rad), joints that are no reversal (castel's angle
+// below 90 degrees: LocalAnalysis folds angles into [0, 90]) and whose ends are regular
+// (LocalAnalysis fails on a null first derivative). IsG1 and castel's G >= 1 must agree on
+// every one, or the disagreement be explained by a documented OCCT behaviour (each listed).
+BOOST_AUTO_TEST_CASE(g1_agrees_with_local_analysis, *boost::unit_test::precondition(castel::test::have_real_files())) {
+  int compared = 0, disagree = 0, explained = 0;
+  const ContinuityTolerances tol;
+  const double eps_g1 = tol.angle_deg * M_PI / 180;
+  for (const auto& entry : std::filesystem::directory_iterator(castel::test::real_files_dir())) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".stp" && ext != ".igs") continue;
+    const occt::Model m = occt::read_model(entry.path().string());
+    std::vector<Handle(Geom_BSplineCurve)> geom;
+    for (const auto& mc : m.curves) geom.push_back(occt::to_occt(mc.curve));
+    for (const auto& w : m.wires) {
+      std::vector<ChainLink<3>> links;
+      for (std::size_t i = 0; i < w.curves.size(); ++i) links.push_back({&m.curves[w.curves[i]].curve, w.reversed[i]});
+      const auto joints = chain_continuity(links, w.closed);
+      for (std::size_t j = 0; j < joints.size(); ++j) {
+        const JointContinuity& r = joints[j];
+        if (r.G < 0 || !(r.angle_deg < 90) || r.reason.starts_with("first derivative") || r.reason.starts_with("zero"))
+          continue;
+        const std::size_t a = w.curves[j], b = w.curves[(j + 1) % w.curves.size()];
+        const bool ra = w.reversed[j], rb = w.reversed[(j + 1) % w.curves.size()];
+        const double ua = ra ? geom[a]->FirstParameter() : geom[a]->LastParameter();
+        const double ub = rb ? geom[b]->LastParameter() : geom[b]->FirstParameter();
+        try {
+          LocalAnalysis_CurveContinuity la(geom[a], ua, geom[b], ub, GeomAbs_G1, 0.001, tol.position, 0.001, 0.001,
+                                           eps_g1);
+          if (!la.IsDone()) continue;
+          ++compared;
+          if (la.IsG1() != (r.G >= 1)) {
+            // LocalAnalysis's CLProps takes the tangent from D2 where |D1| <= EpsNul (0.001,
+            // an absolute speed in model units per parameter unit): a curve parametrised
+            // slowly near its end gets the wrong tangent. Explained; anything else is not.
+            const double speed_a = norm(m.curves[a].curve.derivatives(ua, 1, Extrapolation::error, ra ? Side::right : Side::left)[1]);
+            const double speed_b = norm(m.curves[b].curve.derivatives(ub, 1, Extrapolation::error, rb ? Side::left : Side::right)[1]);
+            const bool slow = speed_a <= 0.001 || speed_b <= 0.001;
+            (slow ? explained : disagree) += 1;
+            BOOST_TEST_MESSAGE(entry.path().filename().string() << " wire " << w.name << " joint " << j << ": OCCT IsG1 "
+                               << la.IsG1() << " (G1Angle " << la.G1Angle() << " rad), castel G" << r.G << " (angle "
+                               << r.angle_deg << " deg); |D1| " << speed_a << ", " << speed_b
+                               << (slow ? ": OCCT's tangent from D2" : ": NOT EXPLAINED"));
+          }
+        } catch (const Standard_Failure&) {
+          continue;  // LocalAnalysis throws where a tangent is not defined
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("G1 against LocalAnalysis: " << compared << " joints compared, " << explained
+                     << " disagreements explained, " << disagree << " not");
+  BOOST_TEST(compared == 5563);
+  BOOST_TEST(explained == 6);
+  BOOST_TEST(disagree == 0);
 }
