@@ -42,6 +42,7 @@ BOOST_AUTO_TEST_CASE(corner_and_cusp) {
   BOOST_TEST(corner.C == 0);
   BOOST_TEST(corner.angle_deg == 90.0, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(corner.reason == "corner: tangents differ");
+  BOOST_TEST(!corner.curvature_measured);
   // A reversal is 180 degrees, never folded to 0 as LocalAnalysis does.
   const auto cusp = analyse_joint<2>(line, reversed_derivatives<2>(line));
   BOOST_TEST(cusp.G == 0);
@@ -82,6 +83,7 @@ BOOST_AUTO_TEST_CASE(line_meets_a_curve_tangentially) {
   BOOST_TEST(r.curvature_in == 0.0);
   BOOST_TEST(r.curvature_out == 1.0);
   BOOST_TEST(r.curvature_rel == 1.0);
+  BOOST_TEST(r.curvature_measured);
   BOOST_TEST(r.reason == "straight on one side, curved on the other");
   // Two straight pieces of one line, at different speeds: G3 (K = 0 and dK/ds = 0 on both).
   const auto straight = analyse_joint<2>(line, scaled_speed(line, 3));

@@ -105,6 +105,7 @@ JointContinuity analyse_joint(const std::vector<Vec<D>>& in, const std::vector<V
     return r;
   }
   r.G = 1;
+  r.curvature_measured = true;
   if (!f_in.regular || !f_out.regular) {
     r.curvature_in = f_in.curvature;
     r.curvature_out = f_out.curvature;

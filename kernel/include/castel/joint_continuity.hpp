@@ -32,6 +32,7 @@ struct JointContinuity {
   double gap = 0;            ///< |P_out - P_in|
   double angle_deg = 0;      ///< between the incoming and outgoing unit tangents, 0 to 180
   std::optional<double> speed_ratio;  ///< |D1 out| / |D1 in|; none where either is 0
+  bool curvature_measured = false;  ///< the curvature fields below hold values (G1 reached)
   double curvature_in = 0, curvature_out = 0;  ///< |K|; +inf at a cusp-like end
   double curvature_rel = 0;  ///< ||K_out| - |K_in|| / max; 0 when both are 0, 1 when one is
   double curvature_angle_deg = 0;  ///< between the curvature vectors; 0 when either is 0

@@ -120,6 +120,11 @@ bool worse(const Place& a, const Place& b) {
 
 std::string level(int g, char kind) { return g < 0 ? std::string("none") : fmt::format("{}{}", kind, g); }
 
+// JSON has no infinity: a curvature not measured (below G1) or infinite is null.
+nlohmann::json number_or_null(bool measured, double x) {
+  return measured && std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
 nlohmann::json as_json(const Place& p) {
   const JointContinuity& j = p.joint;
   nlohmann::json out = {{"kind", p.kind},
@@ -129,9 +134,9 @@ nlohmann::json as_json(const Place& p) {
                         {"gap", j.gap},
                         {"angle_deg", j.angle_deg},
                         {"speed_ratio", j.speed_ratio ? nlohmann::json(*j.speed_ratio) : nlohmann::json(nullptr)},
-                        {"curvature", {std::isfinite(j.curvature_in) ? nlohmann::json(j.curvature_in) : nlohmann::json(nullptr),
-                                       std::isfinite(j.curvature_out) ? nlohmann::json(j.curvature_out) : nlohmann::json(nullptr)}},
-                        {"curvature_rel", j.curvature_rel},
+                        {"curvature", {number_or_null(j.curvature_measured, j.curvature_in),
+                                       number_or_null(j.curvature_measured, j.curvature_out)}},
+                        {"curvature_rel", number_or_null(j.curvature_measured, j.curvature_rel)},
                         {"curvature_angle_deg", j.curvature_angle_deg},
                         {"curvature_rate_rel", j.curvature_rate_rel},
                         {"C", j.C},
@@ -148,10 +153,11 @@ std::string text_line(const Place& p) {
                                ? fmt::format("joint {} -> {} (wire {})", p.curves[0], p.curves[1], p.where)
                                : p.kind == "knot" ? fmt::format("knot {} t={:.6g} (m={})", p.curves[0], p.t[0], p.multiplicity)
                                                   : fmt::format("seam {}", p.curves[0]);
-  return fmt::format("  {:<4} {:<3} {:<44} gap {:9.3g}  angle {:9.4g}  speed {:>8}  k {:9.3g} {:9.3g}  rel {:8.3g}  {}\n",
+  const auto k = [&](double x) { return j.curvature_measured ? fmt::format("{:.3g}", x) : std::string("-"); };
+  return fmt::format("  {:<4} {:<3} {:<44} gap {:9.3g}  angle {:9.4g}  speed {:>8}  k {:>9} {:>9}  rel {:>8}  {}\n",
                      level(j.G, 'G'), level(j.C, 'C'), what, j.gap, j.angle_deg,
-                     j.speed_ratio ? fmt::format("{:.4g}", *j.speed_ratio) : "-", j.curvature_in, j.curvature_out,
-                     j.curvature_rel, j.reason);
+                     j.speed_ratio ? fmt::format("{:.4g}", *j.speed_ratio) : "-", k(j.curvature_in),
+                     k(j.curvature_out), k(j.curvature_rel), j.reason);
 }
 
 std::string summary(const std::vector<Place>& places) {
