@@ -426,12 +426,7 @@ void settle(SignChanges& s, double a, double c, double tol, const SignAt& sign_a
 }
 
 double checked_tolerance(double tolerance, const Domain& d) {
-  if (tolerance == -1) {
-    // 1e-14 of the length, or 2 ulps of the domain's far end where that is more: a parameter
-    // is not held more finely than its ulp.
-    const double end = std::fmax(std::fabs(d.first), std::fabs(d.last));
-    return std::fmax(1e-14 * d.length(), 2 * (std::nextafter(end, HUGE_VAL) - end));
-  }
+  if (tolerance == -1) return default_feature_tolerance(d);
   check_finite(tolerance, "tolerance");
   if (!(tolerance > 0))
     throw Error("tolerance = " + fmt_number(tolerance) +
@@ -479,6 +474,12 @@ std::vector<double> bspline_features(const BSpline<2>& curve, double tolerance, 
 }
 
 }  // namespace
+
+double default_feature_tolerance(const Domain& domain) {
+  // A parameter is not held more finely than its ulp.
+  const double end = std::fmax(std::fabs(domain.first), std::fabs(domain.last));
+  return std::fmax(1e-14 * domain.length(), 2 * (std::nextafter(end, HUGE_VAL) - end));
+}
 
 std::vector<double> inflections(const Bezier<2>& curve, double tolerance) {
   return bezier_features(curve, tolerance, Feature::inflection);

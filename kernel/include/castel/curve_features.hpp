@@ -29,6 +29,10 @@
 
 namespace castel {
 
+/// The finders' default tolerance (tolerance = -1): 1e-14 of the domain's length, or 2 ulps
+/// of its far end when that is larger.
+double default_feature_tolerance(const Domain& domain);
+
 /// Parameters inside the domain where the signed curvature of a planar curve
 /// changes sign (x'y'' - y'x'' has a root of odd multiplicity), in increasing order, each
 /// within `tolerance` in t (-1: 1e-14 of the domain length, or 2 ulps of the domain's far

@@ -77,9 +77,8 @@ double ulp_of(double x) {
   return std::nextafter(x, std::numeric_limits<double>::infinity()) - x;
 }
 
-// The kernel's roots against the exact ones: the same number, then the largest distance. The
-// finders' default tolerance is 1e-14 of the domain's length, or 2 ulps of its far end when
-// that is larger (curve_features.hpp).
+// The kernel's roots against the exact ones: the same number, then the largest distance,
+// also against the finders' default tolerance.
 CurveResult::Features compare_roots(const std::vector<double>& kernel, const std::vector<double>& exact,
                                     const Domain& domain) {
   CurveResult::Features f;
@@ -88,8 +87,7 @@ CurveResult::Features compare_roots(const std::vector<double>& kernel, const std
   f.same_count = kernel.size() == exact.size();
   if (!f.same_count) return f;
   const double length = domain.length();
-  const double tolerance =
-      std::max(1e-14 * length, 2 * ulp_of(std::max(std::fabs(domain.first), std::fabs(domain.last))));
+  const double tolerance = default_feature_tolerance(domain);
   for (std::size_t i = 0; i < exact.size(); ++i) {
     const double d = std::fabs(kernel[i] - exact[i]);
     f.abs = std::max(f.abs, d);
