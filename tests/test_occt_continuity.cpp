@@ -134,8 +134,7 @@ BOOST_AUTO_TEST_CASE(g1_agrees_with_local_analysis, *boost::unit_test::precondit
           continue;
         const std::size_t a = w.curves[j], b = w.curves[(j + 1) % w.curves.size()];
         const bool ra = w.reversed[j], rb = w.reversed[(j + 1) % w.curves.size()];
-        const double ua = ra ? geom[a]->FirstParameter() : geom[a]->LastParameter();
-        const double ub = rb ? geom[b]->LastParameter() : geom[b]->FirstParameter();
+        const double ua = end_parameter(links[j], true), ub = end_parameter(links[(j + 1) % links.size()], false);
         try {
           LocalAnalysis_CurveContinuity la(geom[a], ua, geom[b], ub, GeomAbs_G1, 0.001, tol.position, 0.001, 0.001,
                                            eps_g1);

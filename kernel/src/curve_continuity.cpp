@@ -7,10 +7,9 @@ namespace {
 // d[0..3] at the curve's start or end, in the direction of travel.
 template <int D>
 std::vector<Vec<D>> end_derivatives(const ChainLink<D>& link, bool at_end) {
-  const Domain dom = link.curve->domain();
   // Leaving a reversed curve means leaving its parameter start, running backwards.
   const bool parameter_end = at_end != link.reversed;
-  auto d = link.curve->derivatives(parameter_end ? dom.last : dom.first, 3, Extrapolation::error,
+  auto d = link.curve->derivatives(end_parameter(link, at_end), 3, Extrapolation::error,
                                    parameter_end ? Side::left : Side::right);
   return link.reversed ? reversed_derivatives<D>(std::move(d)) : d;
 }

@@ -36,6 +36,14 @@ struct ChainLink {
   bool reversed = false;
 };
 
+/// The parameter where the wire leaves the link (at_end) or enters it: its domain's end or
+/// start, swapped when the link is reversed.
+template <int D>
+double end_parameter(const ChainLink<D>& link, bool at_end) {
+  const Domain d = link.curve->domain();
+  return at_end != link.reversed ? d.last : d.first;
+}
+
 /// The joint from link i to link i + 1 (i = 0 .. n-2), and from the last to the first when
 /// `closed`: the end of each (its start when reversed) into the start of the next.
 template <int D>

@@ -90,19 +90,15 @@ std::vector<Place> analyse_document(const DocumentOf<D>& doc, const ContinuityTo
     for (std::size_t i = 0; i < idx.size(); ++i) links.push_back({&curves[idx[i]], !rev.empty() && rev[i]});
     // Closed when the last curve's end meets the first one's start (a single curve's own
     // closure is its seam).
-    bool closed = false;
-    if (idx.size() > 1) {
-      const auto end_of = [&](std::size_t i, bool at_end) {
-        const Domain d = links[i].curve->domain();
-        return links[i].curve->evaluate((at_end != links[i].reversed) ? d.last : d.first);
-      };
-      closed = distance(end_of(idx.size() - 1, true), end_of(0, false)) <= tol.position;
-    }
+    const auto end_point = [&](const ChainLink<D>& link, bool at_end) {
+      return link.curve->evaluate(end_parameter(link, at_end));
+    };
+    const bool closed =
+        idx.size() > 1 && distance(end_point(links.back(), true), end_point(links.front(), false)) <= tol.position;
     const auto joints = chain_continuity(links, closed, tol);
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const std::size_t a = j, b = (j + 1) % idx.size();
-      const Domain da = links[a].curve->domain(), db = links[b].curve->domain();
-      const double ta = links[a].reversed ? da.first : da.last, tb = links[b].reversed ? db.last : db.first;
+      const double ta = end_parameter(links[a], true), tb = end_parameter(links[b], false);
       places.push_back({"joint", doc.wires[w].name.empty() ? std::to_string(w) : doc.wires[w].name,
                         {names[idx[a]], names[idx[b]]}, {ta, tb}, as_list(links[b].curve->evaluate(tb)), 0,
                         joints[j]});
