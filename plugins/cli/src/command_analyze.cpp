@@ -52,6 +52,7 @@ struct Place {
   std::string kind;  // "joint", "knot", "seam"
   std::string where;  // the wire's name for a joint
   std::vector<std::string> curves;
+  std::size_t curve = 0;  // a knot's or seam's curve, its index in the document
   std::vector<double> t;
   std::vector<double> point;
   int multiplicity = 0;
@@ -76,10 +77,10 @@ std::vector<Place> analyse_document(const DocumentOf<D>& doc, const ContinuityTo
   std::vector<Place> places;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     for (const auto& k : knot_continuity(curves[i], tol))
-      places.push_back({"knot", "", {names[i]}, {k.t}, as_list(curves[i].evaluate(k.t)), k.multiplicity, k.joint});
+      places.push_back({"knot", "", {names[i]}, i, {k.t}, as_list(curves[i].evaluate(k.t)), k.multiplicity, k.joint});
     if (const auto s = seam_continuity(curves[i], tol)) {
       const Domain d = curves[i].domain();
-      places.push_back({"seam", "", {names[i]}, {d.last, d.first}, as_list(curves[i].evaluate(d.first)), 0, *s});
+      places.push_back({"seam", "", {names[i]}, i, {d.last, d.first}, as_list(curves[i].evaluate(d.first)), 0, *s});
     }
   }
   const auto wires = doc.resolve_wires();
@@ -100,7 +101,7 @@ std::vector<Place> analyse_document(const DocumentOf<D>& doc, const ContinuityTo
       const std::size_t a = j, b = (j + 1) % idx.size();
       const double ta = end_parameter(links[a], true), tb = end_parameter(links[b], false);
       places.push_back({"joint", doc.wires[w].name.empty() ? std::to_string(w) : doc.wires[w].name,
-                        {names[idx[a]], names[idx[b]]}, {ta, tb}, as_list(links[b].curve->evaluate(tb)), 0,
+                        {names[idx[a]], names[idx[b]]}, 0, {ta, tb}, as_list(links[b].curve->evaluate(tb)), 0,
                         joints[j]});
     }
   }
@@ -201,18 +202,15 @@ Action add_analyze(CLI::App& app) {
         nlohmann::json joints = nlohmann::json::array(), curves = nlohmann::json::array();
         for (const auto& p : sorted)
           if (p.kind == "joint") joints.push_back(as_json(p));
-        std::vector<std::string> order;
-        for (const auto& p : places)
-          if (p.kind != "joint" && std::find(order.begin(), order.end(), p.curves[0]) == order.end())
-            order.push_back(p.curves[0]);
-        for (const auto& name : order) {
-          nlohmann::json c = {{"name", name}, {"knots", nlohmann::json::array()}};
-          for (const auto& p : places)
-            if (p.kind != "joint" && p.curves[0] == name) {
-              if (p.kind == "knot") c["knots"].push_back(as_json(p));
-              else c["seam"] = as_json(p);
-            }
-          curves.push_back(std::move(c));
+        // Places come curve by curve, each curve's knots in order, then its seam (analyse_document).
+        for (const auto& p : places) {
+          if (p.kind == "joint") continue;
+          if (curves.empty() || curves.back()["index"] != p.curve)
+            curves.push_back({{"name", p.curves[0]}, {"index", p.curve}, {"knots", nlohmann::json::array()}});
+          if (p.kind == "knot")
+            curves.back()["knots"].push_back(as_json(p));
+          else
+            curves.back()["seam"] = as_json(p);
         }
         out_files.push_back({{"file", f}, {"joints", std::move(joints)}, {"curves", std::move(curves)}});
       } else {
