@@ -23,9 +23,8 @@ struct Node {
   std::array<double, M> v, e;  // left uninitialised in Scratch: every use assigns first
 };
 
-// n items on the stack for the degrees CAD uses (N: degree 25, OCCT's largest), on the heap
-// beyond.
-template <class T, std::size_t N = 26>
+// n items on the stack for the degrees CAD uses (up to 25, OCCT's largest), on the heap beyond.
+template <class T>
 class Scratch {
  public:
   explicit Scratch(std::size_t n) {
@@ -37,7 +36,7 @@ class Scratch {
   T& operator[](std::size_t i) { return data_[i]; }
 
  private:
-  std::array<T, N> small_;
+  std::array<T, 26> small_;
   std::vector<T> big_;
   T* data_;
 };
@@ -75,11 +74,11 @@ void difference_step(Node<M>& a, const Node<M>& b, const DoubleDouble& f) {
 }
 
 // h[0..k] of the piece with poles q[0..p]: for each order j, de Boor of degree p - j on the
-// j-th derivative poles, whose knots are u[j .. 2p-1-j]; orders above p are 0.
-// bezier: the knots are p zeros and p ones, every alpha is t.
+// j-th derivative poles, whose knots are u[j .. 2p-1-j]; orders above p are 0. Empty u
+// stands for a Bézier piece's p zeros and p ones: every alpha is t, every knot interval 1.
 template <int M>
-void piece_derivatives(int p, std::span<const double> u, bool bezier, Scratch<Node<M>>& q, double t,
-                       std::span<Node<M>> h) {
+void piece_derivatives(int p, std::span<const double> u, Scratch<Node<M>>& q, double t, std::span<Node<M>> h) {
+  const bool bezier = u.empty();
   const int k = static_cast<int>(h.size()) - 1;
   Scratch<Node<M>> r(static_cast<std::size_t>(p) + 1);
   for (auto& x : h) x = Node<M>{{}, {}};
@@ -90,10 +89,12 @@ void piece_derivatives(int p, std::span<const double> u, bool bezier, Scratch<No
     // alpha = (t - v[i-1]) / (v[i+deg-s] - v[i-1]) (The NURBS Book §3.2).
     for (int s = 1; s <= deg; ++s)
       for (int i = deg; i >= s; --i) {
-        const double left = u[static_cast<std::size_t>(i - 1 + j)];
-        const double right = u[static_cast<std::size_t>(i + deg - s + j)];
-        affine_step(r[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i - 1)],
-                    bezier ? DoubleDouble(t) : ratio(dd::two_sum(t, -left), right, left));
+        DoubleDouble alpha(t);
+        if (!bezier) {
+          const double left = u[static_cast<std::size_t>(i - 1 + j)];
+          alpha = ratio(dd::two_sum(t, -left), u[static_cast<std::size_t>(i + deg - s + j)], left);
+        }
+        affine_step(r[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i - 1)], alpha);
       }
     h[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(deg)];
     if (j == std::min(k, p)) break;
@@ -101,8 +102,9 @@ void piece_derivatives(int p, std::span<const double> u, bool bezier, Scratch<No
     // indices u[i + p] - u[i + j]; the span lies inside every such interval, so none is 0.
     for (int i = 0; i < deg; ++i)
       difference_step(q[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(i) + 1],
-                      ratio(DoubleDouble(static_cast<double>(deg)), u[static_cast<std::size_t>(i + p)],
-                            u[static_cast<std::size_t>(i + j)]));
+                      bezier ? DoubleDouble(static_cast<double>(deg))
+                             : ratio(DoubleDouble(static_cast<double>(deg)), u[static_cast<std::size_t>(i + p)],
+                                     u[static_cast<std::size_t>(i + j)]));
   }
 }
 
@@ -123,21 +125,25 @@ int scale_exponent(double largest) {
   return largest > 0x1p500 || (largest > 0 && largest < 0x1p-500) ? std::ilogb(largest) : 0;
 }
 
-DoubleDouble scaled(const DoubleDouble& x, int e) { return {std::ldexp(x.hi, e), std::ldexp(x.lo, e)}; }
+// x 2^e; e is 0 for every curve of ordinary size, and ldexp is a library call, so it is
+// skipped then (evaluation's hot path).
+double scaled(double x, int e) { return e == 0 ? x : std::ldexp(x, e); }
+DoubleDouble scaled(const DoubleDouble& x, int e) { return {scaled(x.hi, e), scaled(x.lo, e)}; }
 
 template <int D, class Out>
-void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>> P,
+void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
            std::span<const double> w, double t, std::span<Out> out) {
   const auto n = static_cast<std::size_t>(p) + 1;
   double largest = 0;
-  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, max_abs(P[i]));
+  for (std::size_t i = 0; i < n; ++i)  // std::max, not max_abs's fmax: a library call here
+    for (int c = 0; c < D; ++c) largest = std::max(largest, std::fabs(P[i][c]));
   const int e = scale_exponent(largest);
   if (w.empty()) {
     Scratch<Node<D>> q(n);
     for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < D; ++c) q[i].v[c] = std::ldexp(P[i][c], -e), q[i].e[c] = 0;
+      for (int c = 0; c < D; ++c) q[i].v[c] = scaled(P[i][c], -e), q[i].e[c] = 0;
     Scratch<Node<D>> h(out.size());
-    piece_derivatives<D>(p, u, bezier, q, t, std::span(&h[0], out.size()));
+    piece_derivatives<D>(p, u, q, t, std::span(&h[0], out.size()));
     for (std::size_t j = 0; j < out.size(); ++j)
       for (int c = 0; c < D; ++c) store<D>(out[j], c, scaled(dd::two_sum(h[j].v[c], h[j].e[c]), e));
     return;
@@ -147,9 +153,9 @@ void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>
   const int ew = scale_exponent(heaviest);  // a common factor of the weights changes nothing
   Scratch<Node<D + 1>> q(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double wi = std::ldexp(w[i], -ew);
+    const double wi = scaled(w[i], -ew);
     for (int c = 0; c < D; ++c) {
-      const DoubleDouble wp = dd::two_product(wi, std::ldexp(P[i][c], -e));  // w P, exactly
+      const DoubleDouble wp = dd::two_product(wi, scaled(P[i][c], -e));  // w P, exactly
       q[i].v[c] = wp.hi;
       q[i].e[c] = wp.lo;
     }
@@ -157,7 +163,7 @@ void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>
     q[i].e[D] = 0;
   }
   Scratch<Node<D + 1>> h(out.size());
-  piece_derivatives<D + 1>(p, u, bezier, q, t, std::span(&h[0], out.size()));
+  piece_derivatives<D + 1>(p, u, q, t, std::span(&h[0], out.size()));
   // C^(j) = (A^(j) - sum_{i=1..j} C(j,i) w^(i) C^(j-i)) / w (The NURBS Book eq. 4.8), in
   // double-double from the compensated sums.
   const auto dd_of = [&](std::size_t j, int c) { return dd::two_sum(h[j].v[c], h[j].e[c]); };
@@ -182,16 +188,13 @@ void piece(int p, std::span<const double> u, bool bezier, std::span<const Vec<D>
 template <int D, class Out>
 void compensated_derivatives(int p, std::span<const double> u, std::span<const Vec<D>> P,
                              std::span<const double> w, double t, std::span<Out> out) {
-  piece<D, Out>(p, u, false, P, w, t, out);
+  piece<D, Out>(p, u, P, w, t, out);
 }
 
 template <int D, class Out>
 void compensated_bezier_derivatives(std::span<const Vec<D>> P, std::span<const double> w, double t,
                                     std::span<Out> out) {
-  const int p = static_cast<int>(P.size()) - 1;
-  Scratch<double, 50> u(2 * static_cast<std::size_t>(p));
-  for (int i = 0; i < 2 * p; ++i) u[static_cast<std::size_t>(i)] = i < p ? 0.0 : 1.0;
-  piece<D, Out>(p, std::span<const double>(&u[0], 2 * static_cast<std::size_t>(p)), true, P, w, t, out);
+  piece<D, Out>(static_cast<int>(P.size()) - 1, {}, P, w, t, out);  // no knots: Bézier's
 }
 
 #define CASTEL_INSTANTIATE(D, Out)                                                                        \
