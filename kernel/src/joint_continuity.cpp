@@ -43,7 +43,8 @@ CurvatureVector<D> curvature_vector(const std::vector<Vec<D>>& d) {
   CurvatureVector<D> c;
   if (norm(N) > noise * 2 * na * v2) c.K = N / (v2 * v2);
   const Vec<D> rate = (N1 * v2 - 4 * av * N) / (v2 * v2 * v2 * sv);
-  const double rate_terms = (2 * nj * v2 + 2 * na * na * sv + 4 * sv * na * 2 * na * sv) * v2 / (v2 * v2 * v2 * sv);
+  // |N'| |v|^2 <= (2 |j| |v|^2 + 2 |a|^2 |v|) |v|^2 and |4 (v . a) N| <= 8 |a|^2 |v|^3.
+  const double rate_terms = (2 * nj * v2 + 10 * na * na * sv) * v2 / (v2 * v2 * v2 * sv);
   if (norm(rate) > noise * rate_terms) c.rate = rate;
   return c;
 }
