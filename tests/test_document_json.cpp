@@ -68,7 +68,8 @@ BOOST_AUTO_TEST_CASE(numbers_round_trip_bit_for_bit) {
   doc.curves.emplace_back("", HermiteSource<3>{{poles[0], poles[1]}, {poles[2], poles[3]}, {0.25, 0.75}, {}});
   doc.curves.emplace_back("l", LagrangeSource<3>{{poles[4], poles[5], poles[6]}, {}, Parametrization::centripetal});
   doc.curves.emplace_back("p", PolylineSource<3>{{poles[7], poles[8]}, {-1.5, 2.25}, {}});
-  doc.wires.push_back({"w", {std::string("b"), std::size_t{2}}, {false, true}});
+  doc.wires.push_back({"w", {std::string("b"), std::size_t{2}}, {false, true}, true});
+  doc.wires.push_back({"v", {std::size_t{0}}, {}, std::nullopt});
   const std::string text = json::write_document(doc);
   const Document back = json::read_document(text);
   BOOST_TEST(json::write_document(back) == text);
@@ -85,6 +86,8 @@ BOOST_AUTO_TEST_CASE(numbers_round_trip_bit_for_bit) {
   BOOST_TEST(std::get<PolylineSource<3>>(d.curves[4].source).params[1] == 2.25);
   BOOST_TEST(std::get<std::size_t>(d.wires[0].curves[1]) == 2u);
   BOOST_TEST((d.wires[0].reversed == std::vector<bool>{false, true}));
+  BOOST_TEST((d.wires[0].closed == std::optional<bool>(true)));
+  BOOST_TEST(!d.wires[1].closed.has_value());  // not said: not written, not invented
 }
 
 BOOST_AUTO_TEST_CASE(bad_documents_say_what_and_where) {
@@ -184,8 +187,11 @@ BOOST_AUTO_TEST_CASE(bad_family_fields_say_what_and_where) {
   BOOST_TEST(error_of(R"({"castel": 1, "unit": "mm", "curves": []})") ==
              "doc.json: the document has \"unit\", which castel 1 does not read (it reads castel, units, curves, wires)");
   BOOST_TEST(error_of(R"({"castel": 1, "curves": [{"kind": "bezier", "poles": [[0, 0], [1, 1]]}],
-                          "wires": [{"curves": [0], "closed": true}]})") ==
-             "doc.json: wires[0] has \"closed\", which a wire does not take (it takes name, curves, reversed)");
+                          "wires": [{"curves": [0], "periodic": true}]})") ==
+             "doc.json: wires[0] has \"periodic\", which a wire does not take (it takes name, curves, reversed, closed)");
+  BOOST_TEST(error_of(R"({"castel": 1, "curves": [{"kind": "bezier", "poles": [[0, 0], [1, 1]]}],
+                          "wires": [{"curves": [0], "closed": "yes"}]})") ==
+             "doc.json: wires[0].closed must be true or false, got a string");
   BOOST_TEST(error_of(R"({"castel": 1, "curves": [{"kind": "bezier", "poles": [[0, 0], [1, 1]]}],
                           "wires": [{"curves": [0, 0], "reversed": [true]}]})") ==
              "doc.json: wires[0].reversed has 1 flags for 2 curves (one per curve, or none)");

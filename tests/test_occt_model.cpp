@@ -346,6 +346,7 @@ BOOST_AUTO_TEST_CASE(a_model_becomes_a_document, *boost::unit_test::precondition
   for (std::size_t w = 0; w < chains.size(); ++w) {
     BOOST_TEST((chains[w] == m.wires[w].curves));
     BOOST_TEST((doc.wires[w].reversed == m.wires[w].reversed));
+    BOOST_TEST((doc.wires[w].closed == std::optional<bool>(m.wires[w].closed)));
   }
 }
 

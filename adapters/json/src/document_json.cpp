@@ -281,8 +281,8 @@ DocumentOf<D> read_curves(const json& root) {
       const Reader r = rw.at(i);
       const json& wj = (*w)[i];
       if (!wj.is_object()) r.fail(std::string("must be an object, got ") + type_of(wj));
-      if (const auto key = unknown_key(wj, {"name", "curves", "reversed"}))
-        r.fail("has \"" + *key + "\", which a wire does not take (it takes name, curves, reversed)");
+      if (const auto key = unknown_key(wj, {"name", "curves", "reversed", "closed"}))
+        r.fail("has \"" + *key + "\", which a wire does not take (it takes name, curves, reversed, closed)");
       Wire wire;
       if (const json* n = find(wj, "name")) wire.name = r.at("name").string(*n);
       const json& refs = require(r, wj, "curves");
@@ -301,6 +301,10 @@ DocumentOf<D> read_curves(const json& root) {
           if (!(*rev)[j].is_boolean()) rr.at(j).fail(std::string("must be true or false, got ") + type_of((*rev)[j]));
           wire.reversed.push_back((*rev)[j].get<bool>());
         }
+      }
+      if (const json* c = find(wj, "closed")) {
+        if (!c->is_boolean()) r.at("closed").fail(std::string("must be true or false, got ") + type_of(*c));
+        wire.closed = c->get<bool>();
       }
       doc.wires.push_back(std::move(wire));
     }
@@ -422,6 +426,7 @@ json write_root(const DocumentOf<D>& doc) {
       wj["curves"] = std::move(refs);
       if (std::find(w.reversed.begin(), w.reversed.end(), true) != w.reversed.end())
         wj["reversed"] = w.reversed;
+      if (w.closed) wj["closed"] = *w.closed;
       wires.push_back(std::move(wj));
     }
     root["wires"] = std::move(wires);

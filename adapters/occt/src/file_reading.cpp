@@ -278,9 +278,7 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
   const StaticSetting whole("read.iges.bspline.continuity", "0");
   check_status(reader.ReadFile(path.c_str()), path, "IGES");
   IGESData_GlobalSection& global = reader.IGESModel()->ChangeGlobalSection();
-  std::optional<LengthUnit> unit;
-  for (const auto& u : length_units)
-    if (u.iges_flag == global.UnitFlag()) unit = u;
+  std::optional<LengthUnit> unit = iges_length_unit(global.UnitFlag());
   if (global.UnitFlag() == 3 && !global.UnitName().IsNull()) unit = find_length_unit(global.UnitName()->ToCString());
   if (unit) {
     out.units = unit->castel;

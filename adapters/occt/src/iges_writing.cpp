@@ -25,7 +25,7 @@ std::vector<std::string> write_iges(const std::string& path, const DocumentShape
   const LengthUnit unit = unit_of(s, path);
   const TopLevel top_level_shapes = top_level(s, "IGES");
   guarded((path + ": IGES").c_str(), [&] {
-    IGESControl_Writer writer(unit.occt, 0);  // 0: curves and faces, not the BRep entities
+    IGESControl_Writer writer(unit.occt.c_str(), 0);  // 0: curves and faces, not the BRep entities
     const StaticSetting session_unit("xstep.cascade.unit", unit.occt);
     // The model's unit relative to OCCT's is then exactly 1, so that GeomToIGES divides
     // every pole by 1 (IGESData_GlobalSection::UnitValue).

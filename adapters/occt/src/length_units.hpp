@@ -1,48 +1,52 @@
-// The length units STEP, IGES and OCCT share, by castel's names (the CLI and documents use
-// them) and OCCT's ("MM", "INCH": xstep.cascade.unit, write.step.unit, write.iges.unit).
+// The kernel's length units (castel/length_units.hpp) as OCCT and IGES name them: OCCT's name
+// is castel's in capitals ("MM", "INCH": xstep.cascade.unit, write.step.unit,
+// write.iges.unit), and the kernel's table is in the order of IGES's unit flags.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cctype>
 #include <optional>
 #include <string>
 
+#include "castel/length_units.hpp"
+
 namespace castel::occt::detail {
 
 struct LengthUnit {
-  const char* castel;  // "mm"
-  const char* occt;    // "MM"
+  std::string castel;  // "mm"
+  std::string occt;    // "MM"
   int iges_flag;       // IGES global section parameter 14
   double millimetres;
 };
 
-// In the order of IGES's unit flags 1..11 (IGES 5.3 §2.2.4.3, parameter 14), which OCCT's
-// xstep.cascade.unit enumeration follows; flag 3 (unit named in parameter 15) has no row.
-inline constexpr std::array<LengthUnit, 10> length_units{{
-    {"inch", "INCH", 1, 25.4},
-    {"mm", "MM", 2, 1.0},
-    {"ft", "FT", 4, 304.8},
-    {"mi", "MI", 5, 1609344.0},
-    {"m", "M", 6, 1000.0},
-    {"km", "KM", 7, 1.0e6},
-    {"mil", "MIL", 8, 0.0254},
-    {"um", "UM", 9, 1.0e-3},
-    {"cm", "CM", 10, 10.0},
-    {"uin", "UIN", 11, 2.54e-5},
-}};
+// IGES 5.3 §2.2.4.3, parameter 14: flag 3 (unit named in parameter 15) has no row.
+inline constexpr std::array<int, castel::length_units.size()> iges_unit_flags{1, 2, 4, 5, 6, 7, 8, 9, 10, 11};
 
-inline std::string lower_case(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
+inline LengthUnit occt_length_unit(std::size_t i) {
+  const castel::LengthUnit& u = castel::length_units[i];
+  std::string occt(u.name);
+  for (char& c : occt) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return {std::string(u.name), occt, iges_unit_flags[i], u.millimetres};
 }
 
 /// By castel's name or OCCT's, in any case.
 inline std::optional<LengthUnit> find_length_unit(const std::string& name) {
-  const std::string wanted = lower_case(name);
-  for (const auto& u : length_units)
-    if (wanted == u.castel || wanted == lower_case(u.occt)) return u;
+  const auto unit = castel::find_length_unit(name);
+  for (std::size_t i = 0; unit && i < castel::length_units.size(); ++i)
+    if (castel::length_units[i].name == unit->name) return occt_length_unit(i);
   return std::nullopt;
+}
+
+/// By IGES's unit flag; none for flag 3 and unknown flags.
+inline std::optional<LengthUnit> iges_length_unit(int flag) {
+  for (std::size_t i = 0; i < iges_unit_flags.size(); ++i)
+    if (iges_unit_flags[i] == flag) return occt_length_unit(i);
+  return std::nullopt;
+}
+
+inline std::string lower_case(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 }  // namespace castel::occt::detail

@@ -189,6 +189,7 @@ DocumentOf<3> to_document(const Model& model) {
     wire.name = w.name;
     for (std::size_t i : w.curves) wire.curves.emplace_back(i);
     wire.reversed = w.reversed;
+    wire.closed = w.closed;
     doc.wires.push_back(std::move(wire));
   }
   return doc;

@@ -127,6 +127,9 @@ struct Wire {
   std::string name;
   std::vector<std::variant<std::string, std::size_t>> curves;
   std::vector<bool> reversed;
+  /// true: the last curve's end joins the first one's start, a joint to analyse (a face's
+  /// loop); false: open; none: not said (analyze takes it as closed when the ends meet).
+  std::optional<bool> closed;
 };
 
 template <int D>
