@@ -476,9 +476,18 @@ BOOST_AUTO_TEST_CASE(verify_on_real_files, *boost::unit_test::precondition(caste
 BOOST_AUTO_TEST_CASE(analyze_the_bundled_sample) {
   const Run text = cli("analyze");
   BOOST_TEST(text.code == 0, text.err);
-  BOOST_TEST(text.out.find("lecture.json: 7 places: G3 0, G2 1, G1 2, G0 4, gaps 0\n") != std::string::npos, text.out);
+  BOOST_TEST(text.out.find("lecture.json: 7 places (5 joints, 2 knots, 0 seams): G3 0, G2 1, G1 2, G0 4, gaps 0\n"
+                            "  tolerances: position 0.001 mm, angle 0.0573 deg, curvature 1%\n") != std::string::npos,
+             text.out);
   // Worst first: the closing corner sill -> hood (163 degrees) heads the table.
-  BOOST_TEST(text.out.find("\n  G0   C0  joint sill -> hood") != std::string::npos, text.out);
+  BOOST_TEST(text.out.find("place: reason\n  G0   C0   0          163.3      125.3    -          -          -         "
+                           "joint sill -> hood (wire side_silhouette): corner\n") != std::string::npos, text.out);
+  // The wire's summary: its joints and its curves' knots (the sill's corner; the shoulder is in no wire).
+  BOOST_TEST(text.out.find("  1 wire, worst first:\n  G0   wire side_silhouette: closed, 5 curves; 5 joints, 1 knot, "
+                           "0 seams: G3 0, G2 0, G1 2, G0 4, gaps 0; worst joint sill -> hood\n") != std::string::npos,
+             text.out);
+  const Run worst = cli("analyze " + sample + " --worst 2");
+  BOOST_TEST(worst.out.find("  ... and 5 better places\n") != std::string::npos, worst.out);
   const Run json = cli("analyze " + sample + " --format json");
   BOOST_TEST(json.code == 0, json.err);
   const auto j = nlohmann::json::parse(json.out);
@@ -500,8 +509,87 @@ BOOST_AUTO_TEST_CASE(analyze_the_bundled_sample) {
       BOOST_TEST(c["knots"][0]["multiplicity"] == 1);
     }
   BOOST_TEST(shoulder);
+  BOOST_TEST(file["curves"].size() == 6u);  // every curve, knots or not
+  BOOST_TEST(file["counts"]["joints"] == 5);
+  BOOST_TEST(file["wires"][0]["G"] == 0);
+  BOOST_TEST(file["wires"][0]["closed"] == true);
+  BOOST_TEST(file["tolerances"]["position"] == 0.001);
   BOOST_TEST(cli("analyze " + sample + " --fail-on G0").code == 0);
   BOOST_TEST(cli("analyze " + sample + " --fail-on G1").code == 1);
   BOOST_TEST(cli("analyze " + sample + " --preset class-a --tol-angle 0.05").code == 0);
   BOOST_TEST(cli("analyze " + sample + " --fail-on G4").code == 2);
+}
+
+// The gap tolerance is in millimetres unless told otherwise, converted to each file's unit;
+// a wire says whether it is closed, else its ends decide.
+BOOST_AUTO_TEST_CASE(analyze_takes_the_files_unit_and_its_wires_closure) {
+  // Two lines in metres meeting with a gap of 0.4 mm, and back to the start.
+  const std::string metres = write_tmp("metres.json", R"({"castel": 1, "units": "m", "curves": [
+      {"name": "a", "kind": "polyline", "points": [[0, 0], [1, 0]]},
+      {"name": "b", "kind": "polyline", "points": [[1.0004, 0], [0, 0]]}],
+    "wires": [{"name": "w", "curves": ["a", "b"]}]})");
+  const auto analysed = [&](const std::string& args) {
+    const Run r = cli("analyze " + metres + " --format json " + args);
+    BOOST_TEST(r.code == 0, r.err);
+    return nlohmann::json::parse(r.out)["files"][0];
+  };
+  const auto mm = analysed("");
+  BOOST_TEST(mm["tolerances"]["position"].get<double>() == 1e-6, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(mm["counts"]["gaps"] == 1);  // 0.4 mm is above 0.001 mm
+  BOOST_TEST(mm["joints"].size() == 2u);  // closed: b ends where a starts
+  BOOST_TEST(analysed("--tol-pos 0.5")["counts"]["gaps"] == 0);  // 0.5 mm
+  BOOST_TEST(analysed("--tol-units file")["counts"]["gaps"] == 0);  // 0.001 m
+  BOOST_TEST(analysed("--tol-pos 0.01 --tol-units inch")["counts"]["gaps"] == 1);  // 0.254 mm
+  const Run text = cli("analyze " + metres);
+  BOOST_TEST(text.out.find("  tolerances: position 1e-06 m (0.001 mm), angle") != std::string::npos, text.out);
+  // Said open, the wire has one joint; said closed, two even where its ends are apart.
+  const std::string open = write_tmp("open.json", R"({"castel": 1, "curves": [
+      {"name": "a", "kind": "polyline", "points": [[0, 0], [1, 0]]},
+      {"name": "b", "kind": "polyline", "points": [[1, 0], [0, 0]]}],
+    "wires": [{"name": "w", "curves": ["a", "b"], "closed": false}]})");
+  const Run o = cli("analyze " + open + " --format json");
+  BOOST_TEST(nlohmann::json::parse(o.out)["files"][0]["joints"].size() == 1u, o.out);
+  const std::string apart = write_tmp("apart.json", R"({"castel": 1, "curves": [
+      {"name": "a", "kind": "polyline", "points": [[0, 0], [1, 0]]},
+      {"name": "b", "kind": "polyline", "points": [[1, 0], [1, 1]]}],
+    "wires": [{"name": "w", "curves": ["a", "b"], "closed": true}]})");
+  const Run c = cli("analyze " + apart + " --format json");
+  const auto joints = nlohmann::json::parse(c.out)["files"][0]["joints"];
+  BOOST_TEST(joints.size() == 2u, c.out);
+  BOOST_TEST(joints[0]["G"] == -1);  // the closing joint: a gap of 1.414
+  BOOST_TEST(joints[0]["gap"].get<double>() == std::sqrt(2.0), boost::test_tools::tolerance(1e-15));
+  const std::string furlongs = write_tmp("furlongs.json", R"({"castel": 1, "units": "furlong", "curves": [
+      {"kind": "polyline", "points": [[0, 0], [1, 0]]}]})");
+  const Run u = cli("analyze " + furlongs);
+  BOOST_TEST(u.code == 2);
+  BOOST_TEST(u.err == "castel: error: " + furlongs + ": units: 'furlong' is no length unit castel knows; give "
+                                                     "--tol-units file to take the tolerances in its own unit\n",
+             u.err);
+  BOOST_TEST(cli("analyze " + furlongs + " --tol-units file").code == 0);
+}
+
+// --comb: each curve's curvature comb in the JSON, at one scale for the file.
+BOOST_AUTO_TEST_CASE(analyze_gives_the_curvature_combs) {
+  const Run r = cli("analyze " + sample + " --format json --comb 4");
+  BOOST_TEST(r.code == 0, r.err);
+  const auto file = nlohmann::json::parse(r.out)["files"][0];
+  const double scale = file["comb_scale"].get<double>();
+  BOOST_TEST(scale > 0);
+  for (const auto& c : file["curves"]) {
+    BOOST_TEST(c.contains("comb"), c["name"]);
+    for (const auto& tooth : c["comb"]) {
+      // A tooth is the curvature times the scale long, normal to the curve.
+      const double k = tooth["curvature"].get<double>();
+      const double dx = tooth["tip"][0].get<double>() - tooth["point"][0].get<double>();
+      const double dy = tooth["tip"][1].get<double>() - tooth["point"][1].get<double>();
+      BOOST_TEST(std::hypot(dx, dy) == std::abs(k) * scale, boost::test_tools::tolerance(1e-9));
+    }
+  }
+  // The hood (a cubic Bézier, one span) has 5 teeth; the sill (2 segments) 2 x 5, all straight.
+  BOOST_TEST(file["curves"][0]["comb"].size() == 5u);
+  BOOST_TEST(file["curves"][4]["comb"].size() == 10u);
+  BOOST_TEST(file["curves"][4]["comb"][3]["curvature"] == 0.0);
+  const Run text = cli("analyze " + sample + " --comb 4");
+  BOOST_TEST(text.code == 2);
+  BOOST_TEST(text.err == "castel: error: --comb: the comb data is JSON; add --format json\n", text.err);
 }

@@ -28,10 +28,12 @@ std::vector<KnotContinuity> knot_continuity(const BSpline<D>& curve, const Conti
 
 template <int D>
 std::optional<JointContinuity> seam_continuity(const BSpline<D>& curve, const ContinuityTolerances& tolerances) {
+  const Domain d = curve.domain();
+  // Most curves are open: their ends are compared before any derivative is taken.
+  if (!curve.is_periodic() && !(distance(curve.evaluate(d.last, Extrapolation::error, Side::left), curve.evaluate(d.first)) <= tolerances.position))
+    return std::nullopt;
   const ChainLink<D> link{&curve, false};
-  const auto in = end_derivatives(link, true), out = end_derivatives(link, false);
-  if (!curve.is_periodic() && !(distance(in[0], out[0]) <= tolerances.position)) return std::nullopt;
-  return analyse_joint<D>(in, out, tolerances);
+  return analyse_joint<D>(end_derivatives(link, true), end_derivatives(link, false), tolerances);
 }
 
 template <int D>

@@ -1,6 +1,6 @@
-// castel analyze [FILE...] [--preset occt|class-a] [--tol-pos X] [--tol-angle DEG]
-// [--tol-curv REL] [--format text|json] [--fail-on LEVEL]: the continuity at every wire joint,
-// interior knot and seam (curve_continuity.hpp), worst first.
+// castel analyze [FILE...] [--preset occt|class-a] [--tol-pos X] [--tol-units U] [--tol-angle DEG]
+// [--tol-curv REL] [--format text|json] [--fail-on LEVEL] [--worst N] [--comb N]: the
+// continuity at every wire joint, interior knot and seam (document_continuity.hpp), worst first.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "castel/bounding_box.hpp"
 #include "castel/canonical_conversion.hpp"
-#include "castel/curve_continuity.hpp"
-#include "castel/document.hpp"
+#include "castel/curvature_comb.hpp"
 #include "castel/error.hpp"
+#include "castel/length_units.hpp"
 #include "commands.hpp"
+#include "document_continuity.hpp"
 #include "input.hpp"
 
 namespace castel::cli {
@@ -25,15 +27,16 @@ struct AnalyzeOptions {
   std::vector<std::string> files;
   std::string preset = "occt";
   std::optional<double> tol_pos, tol_angle_deg, tol_curv;
+  std::string tol_units = "mm";
   std::string format = "text";
   std::string fail_on;  // "", G0..G3
+  std::optional<std::size_t> worst;
+  int comb = 0;  // teeth per knot span; 0: no comb data
   InputOptions input;
 };
 
-// occt: LocalAnalysis_CurveContinuity's defaults (0.001 model units, 0.001 rad, 1%).
-// class-a: automotive class-A surfacing practice, 0.001 mm gaps, 0.01 degree tangents and
-// 0.5% curvature, an order tighter than OCCT on angles (a light line shows a 0.05 degree
-// break in a reflection) and half its curvature tolerance.
+// The presets (docs/continuity.md gives the reasoning). occt: LocalAnalysis_CurveContinuity's
+// defaults, 0.001 mm, 0.001 rad, 1%. class-a: 0.001 mm, 0.01 degree, 0.5%.
 ContinuityTolerances tolerances(const AnalyzeOptions& o) {
   ContinuityTolerances t;
   if (o.preset == "class-a") {
@@ -47,74 +50,6 @@ ContinuityTolerances tolerances(const AnalyzeOptions& o) {
   return t;
 }
 
-// One measured place: a wire joint (two curves), an interior knot or a seam (one).
-struct Place {
-  std::string kind;  // "joint", "knot", "seam"
-  std::string where;  // the wire's name for a joint
-  std::vector<std::string> curves;
-  std::size_t curve = 0;  // a knot's or seam's curve, its index in the document
-  std::vector<double> t;
-  std::vector<double> point;
-  int multiplicity = 0;
-  JointContinuity joint;
-};
-
-template <int D>
-std::vector<double> as_list(const Vec<D>& p) {
-  std::vector<double> v;
-  for (int i = 0; i < D; ++i) v.push_back(p[static_cast<std::size_t>(i)]);
-  return v;
-}
-
-template <int D>
-std::vector<Place> analyse_document(const DocumentOf<D>& doc, const ContinuityTolerances& tol) {
-  std::vector<BSpline<D>> curves;
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < doc.curves.size(); ++i) {
-    curves.push_back(as_bspline(doc.curves[i].curve).curve);
-    names.push_back(doc.curves[i].name.empty() ? std::to_string(i) : doc.curves[i].name);
-  }
-  std::vector<Place> places;
-  for (std::size_t i = 0; i < curves.size(); ++i) {
-    for (const auto& k : knot_continuity(curves[i], tol))
-      places.push_back({"knot", "", {names[i]}, i, {k.t}, as_list(curves[i].evaluate(k.t)), k.multiplicity, k.joint});
-    if (const auto s = seam_continuity(curves[i], tol)) {
-      const Domain d = curves[i].domain();
-      places.push_back({"seam", "", {names[i]}, i, {d.last, d.first}, as_list(curves[i].evaluate(d.first)), 0, *s});
-    }
-  }
-  const auto wires = doc.resolve_wires();
-  for (std::size_t w = 0; w < wires.size(); ++w) {
-    const auto& idx = wires[w];
-    const auto& rev = doc.wires[w].reversed;
-    std::vector<ChainLink<D>> links;
-    for (std::size_t i = 0; i < idx.size(); ++i) links.push_back({&curves[idx[i]], !rev.empty() && rev[i]});
-    // Closed when the last curve's end meets the first one's start (a single curve's own
-    // closure is its seam).
-    const auto end_point = [&](const ChainLink<D>& link, bool at_end) {
-      return link.curve->evaluate(end_parameter(link, at_end));
-    };
-    const bool closed =
-        idx.size() > 1 && distance(end_point(links.back(), true), end_point(links.front(), false)) <= tol.position;
-    const auto joints = chain_continuity(links, closed, tol);
-    for (std::size_t j = 0; j < joints.size(); ++j) {
-      const std::size_t a = j, b = (j + 1) % idx.size();
-      const double ta = end_parameter(links[a], true), tb = end_parameter(links[b], false);
-      places.push_back({"joint", doc.wires[w].name.empty() ? std::to_string(w) : doc.wires[w].name,
-                        {names[idx[a]], names[idx[b]]}, 0, {ta, tb}, as_list(links[b].curve->evaluate(tb)), 0,
-                        joints[j]});
-    }
-  }
-  return places;
-}
-
-// Worst first: the lowest G, then the largest angle, then the largest curvature difference.
-bool worse(const Place& a, const Place& b) {
-  if (a.joint.G != b.joint.G) return a.joint.G < b.joint.G;
-  if (a.joint.angle_deg != b.joint.angle_deg) return a.joint.angle_deg > b.joint.angle_deg;
-  return a.joint.curvature_vector_rel > b.joint.curvature_vector_rel;
-}
-
 std::string level(int g, char kind) { return g < 0 ? std::string("none") : fmt::format("{}{}", kind, g); }
 
 // JSON has no infinity: a curvature not measured (below G1) or infinite is null.
@@ -122,10 +57,16 @@ nlohmann::json number_or_null(bool measured, double x) {
   return measured && std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
-nlohmann::json as_json(const Place& p) {
+std::vector<std::string> names_of(const DocumentContinuity& a, const std::vector<std::size_t>& curves) {
+  std::vector<std::string> names;
+  for (std::size_t i : curves) names.push_back(a.names[i]);
+  return names;
+}
+
+nlohmann::json as_json(const DocumentContinuity& a, const Place& p) {
   const JointContinuity& j = p.joint;
   nlohmann::json out = {{"kind", p.kind},
-                        {"curves", p.curves},
+                        {"curves", names_of(a, p.curves)},
                         {"t", p.t},
                         {"point", p.point},
                         {"gap", j.gap},
@@ -139,29 +80,112 @@ nlohmann::json as_json(const Place& p) {
                         {"C", j.C},
                         {"G", j.G},
                         {"reason", j.reason}};
-  if (!p.where.empty()) out["wire"] = p.where;
+  if (p.kind == "joint") out["wire"] = a.wires[p.wire].name;
   if (p.kind == "knot") out["multiplicity"] = p.multiplicity;
   return out;
 }
 
-std::string text_line(const Place& p) {
-  const JointContinuity& j = p.joint;
-  const std::string what = p.kind == "joint"
-                               ? fmt::format("joint {} -> {} (wire {})", p.curves[0], p.curves[1], p.where)
-                               : p.kind == "knot" ? fmt::format("knot {} t={:.6g} (m={})", p.curves[0], p.t[0], p.multiplicity)
-                                                  : fmt::format("seam {}", p.curves[0]);
-  const auto k = [&](double x) { return j.curvature_measured ? fmt::format("{:.3g}", x) : std::string("-"); };
-  return fmt::format("  {:<4} {:<3} {:<44} gap {:9.3g}  angle {:9.4g}  speed {:>8}  k {:>9} {:>9}  rel {:>8}  {}\n",
-                     level(j.G, 'G'), level(j.C, 'C'), what, j.gap, j.angle_deg,
-                     j.speed_ratio ? fmt::format("{:.4g}", *j.speed_ratio) : "-", k(j.curvature_in),
-                     k(j.curvature_out), k(j.curvature_rel), j.reason);
+std::string place_name(const DocumentContinuity& a, const Place& p, bool with_wire = true) {
+  if (p.kind == "joint")
+    return fmt::format("joint {} -> {}{}", a.names[p.curves[0]], a.names[p.curves[1]],
+                       with_wire ? " (wire " + a.wires[p.wire].name + ")" : std::string());
+  if (p.kind == "knot") return fmt::format("knot {} t={:.6g} (m={})", a.names[p.curves[0]], p.t[0], p.multiplicity);
+  return fmt::format("seam {}", a.names[p.curves[0]]);
 }
 
-std::string summary(const std::vector<Place>& places) {
-  int by_level[5] = {0, 0, 0, 0, 0};  // none, G0..G3
-  for (const auto& p : places) ++by_level[p.joint.G + 1];
-  return fmt::format("{} places: G3 {}, G2 {}, G1 {}, G0 {}, gaps {}", places.size(), by_level[4], by_level[3],
-                     by_level[2], by_level[1], by_level[0]);
+// The measured columns first, so that they line up whatever the names; the place and the
+// reason last.
+const char* const table_header = "  G    C    gap        angle deg  speed    k in       k out      k rel     place: reason\n";
+
+std::string text_line(const DocumentContinuity& a, const Place& p) {
+  const JointContinuity& j = p.joint;
+  const auto k = [&](double x) { return j.curvature_measured ? fmt::format("{:.4g}", x) : std::string("-"); };
+  return fmt::format("  {:<4} {:<4} {:<10.3g} {:<10.4g} {:<8} {:<10} {:<10} {:<9} {}{}{}\n", level(j.G, 'G'),
+                     level(j.C, 'C'), j.gap, j.angle_deg, j.speed_ratio ? fmt::format("{:.4g}", *j.speed_ratio) : "-",
+                     k(j.curvature_in), k(j.curvature_out), k(j.curvature_rel), place_name(a, p),
+                     j.reason.empty() ? "" : ": ", j.reason);
+}
+
+struct Counts {
+  int by_level[5] = {0, 0, 0, 0, 0};  // none (a gap), G0..G3
+  int joints = 0, knots = 0, seams = 0;
+  void add(const Place& p) {
+    ++by_level[p.joint.G + 1];
+    (p.kind == "joint" ? joints : p.kind == "knot" ? knots : seams) += 1;
+  }
+  std::string levels() const {
+    return fmt::format("G3 {}, G2 {}, G1 {}, G0 {}, gaps {}", by_level[4], by_level[3], by_level[2], by_level[1],
+                       by_level[0]);
+  }
+  nlohmann::json as_json() const {
+    return {{"joints", joints}, {"knots", knots}, {"seams", seams}, {"G3", by_level[4]}, {"G2", by_level[3]},
+            {"G1", by_level[2]}, {"G0", by_level[1]}, {"gaps", by_level[0]}};
+  }
+};
+
+Counts counts(const DocumentContinuity& a, const std::vector<std::size_t>& places) {
+  Counts c;
+  for (std::size_t i : places) c.add(a.places[i]);
+  return c;
+}
+
+// A wire's worst place (the first of its places under `worse`), if it has any.
+std::optional<std::size_t> worst_place(const DocumentContinuity& a, const WireContinuity& w) {
+  if (w.places.empty()) return std::nullopt;
+  return *std::min_element(w.places.begin(), w.places.end(),
+                           [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
+}
+
+std::string plural(std::size_t n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); }
+
+std::string wire_line(const DocumentContinuity& a, const WireContinuity& w) {
+  const auto worst = worst_place(a, w);
+  const Counts c = counts(a, w.places);
+  return fmt::format("  {:<4} wire {}: {}, {}; {}, {}, {}: {}{}\n",
+                     worst ? level(a.places[*worst].joint.G, 'G') : std::string("-"), w.name,
+                     w.closed ? "closed" : "open", plural(w.curves.size(), "curve"),
+                     plural(static_cast<std::size_t>(c.joints), "joint"), plural(static_cast<std::size_t>(c.knots), "knot"),
+                     plural(static_cast<std::size_t>(c.seams), "seam"), c.levels(),
+                     worst ? "; worst " + place_name(a, a.places[*worst], false) : std::string());
+}
+
+// The comb of every curve at one scale: its 95th-percentile tooth a tenth of the document's
+// size (the diagonal of its poles' box), so that teeth compare across curves and joints.
+template <int D>
+nlohmann::json combs_json(const DocumentOf<D>& doc, int teeth_per_span) {
+  std::vector<CurvatureComb<D>> combs;
+  std::vector<Vec<D>> poles;
+  for (const auto& c : doc.curves) {
+    const BSpline<D> b = as_bspline(c.curve).curve;
+    combs.push_back(curvature_comb(b, teeth_per_span));
+    poles.insert(poles.end(), b.poles().begin(), b.poles().end());
+  }
+  const double size = poles.empty() ? 0.0 : bounding_box(poles).diagonal();
+  const double scale = size > 0 ? comb_scale(combs, 0.1 * size) : 0.0;
+  const auto list = [](const Vec<D>& p) { return std::vector<double>(p.c.begin(), p.c.end()); };
+  nlohmann::json out = {{"scale", scale}, {"curves", nlohmann::json::array()}};
+  for (const auto& comb : combs) {
+    nlohmann::json teeth = nlohmann::json::array();
+    for (std::size_t i = 0; i < comb.teeth.size(); ++i) {
+      const auto& tooth = comb.teeth[i];
+      teeth.push_back({{"t", tooth.t},
+                       {"side", tooth.side == Side::left ? "left" : "right"},
+                       {"point", list(tooth.point)},
+                       {"curvature", number_or_null(true, tooth.curvature)},
+                       {"tip", list(comb.tip(i, scale))}});
+    }
+    out["curves"].push_back(std::move(teeth));
+  }
+  return out;
+}
+
+std::string tolerance_line(const ContinuityTolerances& t, const AnalyzeOptions& o, const std::string& units) {
+  const std::string given =
+      o.tol_units == "file" || o.tol_units == units
+          ? std::string()
+          : fmt::format(" ({:.3g} {})", tolerances(o).position, o.tol_units);
+  return fmt::format("  tolerances: position {:.3g} {}{}, angle {:.3g} deg, curvature {:.3g}%\n", t.position, units, given,
+                     t.angle_deg, 100 * t.curvature);
 }
 
 }  // namespace
@@ -171,51 +195,110 @@ Action add_analyze(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "analyze", "Continuity (C0..C3, G0..G3, with measured values) at every wire joint, interior knot and seam");
   sub->add_option("FILE", o->files, "curve documents (.json), STEP, IGES or BREP files (default: the bundled sample)");
-  sub->add_option("--preset", o->preset, "tolerances: occt (LocalAnalysis's defaults) or class-a")
+  sub->add_option("--preset", o->preset,
+                  "tolerances: occt (LocalAnalysis's defaults: 0.001 mm, 0.0573 deg, 1%) or class-a (0.001 mm, "
+                  "0.01 deg, 0.5%)")
       ->check(CLI::IsMember({"occt", "class-a"}));
-  sub->add_option("--tol-pos", o->tol_pos, "gap tolerance in model units (occt: 0.001)")->check(CLI::PositiveNumber);
+  sub->add_option("--tol-pos", o->tol_pos, "gap tolerance, in --tol-units (default 0.001)")->check(CLI::PositiveNumber);
+  std::vector<std::string> unit_names{"file"};
+  for (const auto& u : length_units) unit_names.emplace_back(u.name);
+  sub->add_option("--tol-units", o->tol_units,
+                  "the unit of the gap tolerance: a length unit (default mm), converted to each file's own unit, "
+                  "or 'file' to take it in each file's unit")
+      ->check(CLI::IsMember(unit_names));
   sub->add_option("--tol-angle", o->tol_angle_deg, "angle tolerance in degrees (occt: 0.0573, i.e. 0.001 rad)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--tol-curv", o->tol_curv, "relative curvature tolerance (occt: 0.01)")->check(CLI::PositiveNumber);
   sub->add_option("--format", o->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--fail-on", o->fail_on, "exit 1 when any place is below this level: G0, G1, G2 or G3")
       ->check(CLI::IsMember({"G0", "G1", "G2", "G3"}));
+  sub->add_option("--worst", o->worst, "text: list only the N worst places and wires of each file (the counts cover all)");
+  sub->add_option("--comb", o->comb,
+                  "json: add each curve's curvature comb, N+1 teeth per knot span, at one scale per file")
+      ->check(CLI::Range(1, 10000));
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
-  sub->footer("Example: castel analyze part.stp --preset class-a --fail-on G2");
+  sub->footer(
+      "Examples:\n"
+      "  castel analyze part.stp --preset class-a --fail-on G2\n"
+      "  castel analyze hull.igs --tol-pos 0.01 --worst 20\n"
+      "  castel analyze profile.json --format json --comb 16 > profile.analysis.json");
   return [o]() {
+    if (o->comb > 0 && o->format != "json") throw Error("--comb: the comb data is JSON; add --format json");
     std::vector<std::string> files = o->files;
     if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/lecture.json");
-    const ContinuityTolerances tol = tolerances(*o);
     const int required = o->fail_on.empty() ? -1 : o->fail_on[1] - '0';
     bool failed = false;
     std::string text;
     nlohmann::json out_files = nlohmann::json::array();
     for (const auto& f : files) {
       const Document doc = read_input(f, o->input);
-      const std::vector<Place> places = std::visit([&](const auto& d) { return analyse_document(d, tol); }, doc);
-      for (const auto& p : places) failed = failed || p.joint.G < required;
-      std::vector<Place> sorted = places;
-      std::stable_sort(sorted.begin(), sorted.end(), worse);
+      const std::string units = std::visit([](const auto& d) { return d.units; }, doc);
+      ContinuityTolerances tol = tolerances(*o);
+      tol.position = position_in_document_units(tol.position, o->tol_units, units, f);
+      const DocumentContinuity a = std::visit([&](const auto& d) { return document_continuity(d, tol); }, doc);
+      for (const auto& p : a.places) failed = failed || p.joint.G < required;
+      std::vector<std::size_t> order(a.places.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
+      std::vector<std::size_t> wires(a.wires.size());
+      for (std::size_t i = 0; i < wires.size(); ++i) wires[i] = i;
+      // By their worst places; a wire without any (one open curve without knots) last.
+      std::stable_sort(wires.begin(), wires.end(), [&](std::size_t x, std::size_t y) {
+        const auto px = worst_place(a, a.wires[x]), py = worst_place(a, a.wires[y]);
+        return px && (!py || worse(a.places[*px], a.places[*py]));
+      });
+      const Counts all = counts(a, order);
       if (o->format == "json") {
-        // DESIGN.md: joints, worst first; per curve (in the file's order) its knots in order
-        // and its seam.
-        nlohmann::json joints = nlohmann::json::array(), curves = nlohmann::json::array();
-        for (const auto& p : sorted)
-          if (p.kind == "joint") joints.push_back(as_json(p));
-        // Places come curve by curve, each curve's knots in order, then its seam (analyse_document).
-        for (const auto& p : places) {
-          if (p.kind == "joint") continue;
-          if (curves.empty() || curves.back()["index"] != p.curve)
-            curves.push_back({{"name", p.curves[0]}, {"index", p.curve}, {"knots", nlohmann::json::array()}});
-          if (p.kind == "knot")
-            curves.back()["knots"].push_back(as_json(p));
-          else
-            curves.back()["seam"] = as_json(p);
+        // DESIGN.md: joints, worst first; every curve in the file's order with its knots and seam.
+        nlohmann::json joints = nlohmann::json::array(), curves = nlohmann::json::array(),
+                       wire_list = nlohmann::json::array();
+        for (std::size_t i : order)
+          if (a.places[i].kind == "joint") joints.push_back(as_json(a, a.places[i]));
+        for (std::size_t c = 0; c < a.names.size(); ++c)
+          curves.push_back({{"name", a.names[c]}, {"index", c}, {"knots", nlohmann::json::array()}});
+        for (const auto& p : a.places) {
+          if (p.kind == "knot") curves[p.curves[0]]["knots"].push_back(as_json(a, p));
+          if (p.kind == "seam") curves[p.curves[0]]["seam"] = as_json(a, p);
         }
-        out_files.push_back({{"file", f}, {"joints", std::move(joints)}, {"curves", std::move(curves)}});
+        for (std::size_t w : wires) {
+          const WireContinuity& wire = a.wires[w];
+          const auto worst = worst_place(a, wire);
+          wire_list.push_back({{"name", wire.name},
+                               {"curves", names_of(a, wire.curves)},
+                               {"closed", wire.closed},
+                               {"G", worst ? a.places[*worst].joint.G : 3},
+                               {"C", worst ? a.places[*worst].joint.C : 3},
+                               {"counts", counts(a, wire.places).as_json()}});
+        }
+        nlohmann::json file = {{"file", f},
+                               {"units", units},
+                               {"tolerances",
+                                {{"position", tol.position}, {"angle_deg", tol.angle_deg}, {"curvature", tol.curvature}}},
+                               {"counts", all.as_json()},
+                               {"joints", std::move(joints)},
+                               {"wires", std::move(wire_list)},
+                               {"curves", std::move(curves)}};
+        if (o->comb > 0) {
+          nlohmann::json combs = std::visit([&](const auto& d) { return combs_json(d, o->comb); }, doc);
+          file["comb_scale"] = combs["scale"];
+          for (std::size_t c = 0; c < a.names.size(); ++c) file["curves"][c]["comb"] = std::move(combs["curves"][c]);
+        }
+        out_files.push_back(std::move(file));
       } else {
-        text += fmt::format("{}: {}\n", f, summary(places));
-        for (const auto& p : sorted) text += text_line(p);
+        const std::size_t shown = std::min(order.size(), o->worst.value_or(order.size()));
+        text += fmt::format("{}: {} ({}, {}, {}): {}\n", f, plural(order.size(), "place"),
+                            plural(static_cast<std::size_t>(all.joints), "joint"),
+                            plural(static_cast<std::size_t>(all.knots), "knot"),
+                            plural(static_cast<std::size_t>(all.seams), "seam"), all.levels());
+        text += tolerance_line(tol, *o, units);
+        if (shown > 0) text += table_header;
+        for (std::size_t i = 0; i < shown; ++i) text += text_line(a, a.places[order[i]]);
+        if (shown < order.size()) text += fmt::format("  ... and {} better places\n", order.size() - shown);
+        const std::size_t shown_wires = std::min(wires.size(), o->worst.value_or(wires.size()));
+        if (!wires.empty()) text += fmt::format("  {}, worst first:\n", plural(wires.size(), "wire"));
+        for (std::size_t i = 0; i < shown_wires; ++i) text += wire_line(a, a.wires[wires[i]]);
+        if (shown_wires < wires.size()) text += fmt::format("  ... and {} better wires\n", wires.size() - shown_wires);
       }
     }
     if (o->format == "json")

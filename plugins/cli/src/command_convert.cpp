@@ -92,7 +92,7 @@ DocumentOf<D> convert(const DocumentOf<D>& in, const ConvertOptions& o, std::str
       if (!wire_names.insert(base).second)
         throw Error(who + ": the wire of its pieces would be named " + base +
                     ", which another wire has; rename one of them");
-      Wire w{base, {}, {}};
+      Wire w{base, {}, {}, std::nullopt};  // closed when the curve's ends meet
       for (std::size_t index : placed[i]) w.curves.emplace_back(index);
       out.wires.push_back(std::move(w));
     }
@@ -104,7 +104,7 @@ DocumentOf<D> convert(const DocumentOf<D>& in, const ConvertOptions& o, std::str
   // wire runs the curve reversed.
   const auto chains = in.resolve_wires();
   for (std::size_t w = 0; w < chains.size(); ++w) {
-    Wire wire{in.wires[w].name, {}, {}};
+    Wire wire{in.wires[w].name, {}, {}, in.wires[w].closed};
     for (std::size_t j = 0; j < chains[w].size(); ++j) {
       const auto& pieces = placed[chains[w][j]];
       const bool reversed = !in.wires[w].reversed.empty() && in.wires[w].reversed[j];
