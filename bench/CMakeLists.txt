@@ -3,3 +3,13 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_bezier bench_bezier.cpp)
 target_link_libraries(bench_bezier PRIVATE castel::kernel castel::occt benchmark::benchmark castel_warnings)
+
+# Continuity analysis against OCCT reading the real files; $CASTEL_REAL_DATA at run time, else
+# the folder found here (as tests/CMakeLists.txt: the cache variable, else ../shared/data/real).
+add_executable(bench_analysis bench_analysis.cpp)
+target_link_libraries(bench_analysis PRIVATE castel::kernel castel::occt benchmark::benchmark castel_warnings)
+set(_castel_bench_real "${CASTEL_REAL_DATA}")
+if(NOT _castel_bench_real)
+  get_filename_component(_castel_bench_real ${PROJECT_SOURCE_DIR}/../shared/data/real REALPATH)
+endif()
+target_compile_definitions(bench_analysis PRIVATE CASTEL_REAL_DATA_DEFAULT="${_castel_bench_real}")
