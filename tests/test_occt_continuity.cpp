@@ -425,3 +425,65 @@ BOOST_AUTO_TEST_CASE(g2_agrees_with_local_analysis, *boost::unit_test::precondit
     BOOST_TEST(t.curvature_difference <= 1e-7);
   }
 }
+
+// The issue's figures (13549 wire joints, 47 cusps, 959 knots whose multiplicity says C0 of
+// which 934 G1) against castel's under the definitions that could have given them: healed or
+// raw reading, a cusp as an angle >= 180 - tolerance or > 179 degrees, C0 knots as m >= p or
+// m == p, on every curve or on the curves of wires only. None reproduces them (nor does OCCT's
+// own reading in mm with IGES curves split at C0 knots, which gives 13715 joints over unique
+// wires and 1051 C0 knots; 13184 and 1623 with them whole): castel's figures are recorded.
+BOOST_AUTO_TEST_CASE(the_issues_figures_reconciled, *boost::unit_test::precondition(castel::test::have_real_files())) {
+  struct Figures {
+    int joints = 0, free_joints = 0, cusps = 0, cusps_179 = 0;
+    int c0_knots = 0, c0_knots_g1 = 0, c0_knots_exact = 0, c0_knots_in_wires = 0, c0_knots_in_wires_g1 = 0;
+    bool operator==(const Figures&) const = default;
+  };
+  auto figures = [](const occt::Model& m) {
+    Figures f;
+    std::vector<bool> in_wire(m.curves.size(), false);
+    for (const auto& w : m.wires) {
+      for (const auto c : w.curves) in_wire[c] = true;
+      for (const auto& j : chain_continuity(links_of(m, w), w.closed)) {
+        ++f.joints;
+        f.free_joints += w.face == 0;
+        f.cusps += j.reason == "cusp: the tangent reverses";
+        f.cusps_179 += j.angle_deg > 179;
+      }
+    }
+    for (std::size_t i = 0; i < m.curves.size(); ++i)
+      for (const auto& k : knot_continuity(m.curves[i].curve)) {
+        if (k.multiplicity < m.curves[i].curve.degree()) continue;
+        ++f.c0_knots;
+        f.c0_knots_g1 += k.joint.G >= 1;
+        f.c0_knots_exact += k.multiplicity == m.curves[i].curve.degree();
+        f.c0_knots_in_wires += in_wire[i];
+        f.c0_knots_in_wires_g1 += in_wire[i] && k.joint.G >= 1;
+      }
+    return f;
+  };
+  auto describe_figures = [](const Figures& f) {
+    std::ostringstream s;
+    s << f.joints << " wire joints (" << f.free_joints << " of free wires), cusps " << f.cusps << " (> 179 degrees "
+      << f.cusps_179 << "); C0 knots m >= p " << f.c0_knots << " (" << f.c0_knots_g1 << " G1), m == p "
+      << f.c0_knots_exact << ", in wires " << f.c0_knots_in_wires << " (" << f.c0_knots_in_wires_g1 << " G1)";
+    return s.str();
+  };
+  Figures healed, raw;
+  for (const auto& file : real_models()) {
+    const Figures h = figures(file.model);
+    const Figures r = figures(occt::read_model(castel::test::real_file(file.name), occt::ReadOptions{.heal = false}));
+    healed.joints += h.joints, healed.free_joints += h.free_joints, healed.cusps += h.cusps, healed.cusps_179 += h.cusps_179;
+    healed.c0_knots += h.c0_knots, healed.c0_knots_g1 += h.c0_knots_g1, healed.c0_knots_exact += h.c0_knots_exact;
+    healed.c0_knots_in_wires += h.c0_knots_in_wires, healed.c0_knots_in_wires_g1 += h.c0_knots_in_wires_g1;
+    raw.joints += r.joints, raw.free_joints += r.free_joints, raw.cusps += r.cusps, raw.cusps_179 += r.cusps_179;
+    raw.c0_knots += r.c0_knots, raw.c0_knots_g1 += r.c0_knots_g1, raw.c0_knots_exact += r.c0_knots_exact;
+    raw.c0_knots_in_wires += r.c0_knots_in_wires, raw.c0_knots_in_wires_g1 += r.c0_knots_in_wires_g1;
+  }
+  BOOST_TEST_MESSAGE("the issue: 13549 wire joints, 47 cusps; 959 C0 knots (934 G1)");
+  BOOST_TEST_MESSAGE("castel, healed: " << describe_figures(healed));
+  BOOST_TEST_MESSAGE("castel, raw: " << describe_figures(raw));
+  const Figures want_healed{13196, 74, 52, 61, 1931, 1590, 1931, 1861, 1526};
+  const Figures want_raw{11629, 68, 53, 59, 1373, 1302, 1373, 1208, 1181};
+  BOOST_CHECK_MESSAGE(healed == want_healed, "healed: " << describe_figures(healed));
+  BOOST_CHECK_MESSAGE(raw == want_raw, "raw: " << describe_figures(raw));
+}
