@@ -215,6 +215,7 @@ BOOST_AUTO_TEST_CASE(every_joint_of_the_real_files, *boost::unit_test::precondit
 // every one, or the disagreement be explained by a documented OCCT behaviour (each listed).
 BOOST_AUTO_TEST_CASE(g1_agrees_with_local_analysis, *boost::unit_test::precondition(castel::test::have_real_files())) {
   int compared = 0, disagree = 0, explained = 0;
+  int cusps = 0, cusps_regular = 0, cusps_passed = 0;  // castel's cusps at wire joints; those OCCT's IsG1 passes
   const ContinuityTolerances tol;
   const double eps_g1 = tol.angle_deg * std::numbers::pi / 180;
   for (const auto& f : real_models()) {
@@ -226,6 +227,18 @@ BOOST_AUTO_TEST_CASE(g1_agrees_with_local_analysis, *boost::unit_test::precondit
       const auto joints = chain_continuity(links, w.closed);
       for (std::size_t j = 0; j < joints.size(); ++j) {
         const JointContinuity& r = joints[j];
+        if (r.reason == "cusp: the tangent reverses") {
+          // LocalAnalysis folds the angle into [0, 90] degrees: a reversal looks like G1 to it.
+          // Where an end's |D1| <= EpsNul its tangent comes from D2 (see below): left out.
+          const JointEnds e = joint_ends(w, links, j);
+          ++cusps;
+          if (const auto [speed_a, speed_b] = speeds(m, e); speed_a > 0.001 && speed_b > 0.001) {
+            ++cusps_regular;
+            LocalAnalysis_CurveContinuity la(geom[e.a], e.ua, geom[e.b], e.ub, GeomAbs_G1, 0.001, tol.position,
+                                             0.001, 0.001, eps_g1);
+            cusps_passed += la.IsDone() && la.IsG1();
+          }
+        }
         if (r.G < 0 || !(r.angle_deg < 90) || !regular(r)) continue;
         const JointEnds e = joint_ends(w, links, j);
         try {
@@ -256,6 +269,11 @@ BOOST_AUTO_TEST_CASE(g1_agrees_with_local_analysis, *boost::unit_test::precondit
   BOOST_TEST(compared == 5563);
   BOOST_TEST(explained == 6);
   BOOST_TEST(disagree == 0);
+  BOOST_TEST_MESSAGE("cusps at wire joints: " << cusps << ", " << cusps_regular << " with both |D1| > EpsNul, "
+                     << cusps_passed << " of them passed by OCCT's IsG1");
+  BOOST_TEST(cusps == 52);
+  BOOST_TEST(cusps_regular == 46);
+  BOOST_TEST(cusps_passed == cusps_regular);  // every one: the "IsG1 passes all cusps"
 }
 
 namespace {
