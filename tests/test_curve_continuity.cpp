@@ -1,10 +1,12 @@
 #define BOOST_TEST_MODULE curve_continuity
 #include <boost/test/unit_test.hpp>
+#include <numbers>
 #include <vector>
 
 #include "castel/bspline.hpp"
 #include "castel/curve_continuity.hpp"
 #include "castel/knot_insertion.hpp"
+#include "castel/nurbs_conics.hpp"
 
 using namespace castel;
 
@@ -47,6 +49,39 @@ BOOST_AUTO_TEST_CASE(seams) {
   BOOST_TEST(seam_continuity(closed)->G == 0);
   const BSpline<2> open(2, {0, 0, 0, 1, 1, 1}, {Vec2{{0, 0}}, Vec2{{2, 0}}, Vec2{{1, 2}}});
   BOOST_TEST(!seam_continuity(open).has_value());
+  // A periodic quadratic with a double knot at its seam (period 3, the intervals repeat): it
+  // passes through its pole (0, 1), arriving from the pole (1, 2) along (-1, -1) and leaving
+  // towards (0, 0) along (0, -1): a 45 degree corner at the seam, C1 at its simple knots.
+  const BSpline<2> seam_corner(2, {-1, 0, 0, 1, 2, 3, 3, 4, 5},
+                               {Vec2{{0, 1}}, Vec2{{0, 0}}, Vec2{{2, 0}}, Vec2{{1, 2}}, Vec2{{0, 1}}, Vec2{{0, 0}}},
+                               {}, true);
+  const auto corner = seam_continuity(seam_corner);
+  BOOST_TEST_REQUIRE(corner.has_value());
+  BOOST_TEST(corner->G == 0);
+  BOOST_TEST(corner->C == 0);
+  BOOST_TEST(corner->gap == 0.0);
+  BOOST_TEST(corner->angle_deg == 45.0, boost::test_tools::tolerance(1e-13));
+  for (const auto& k : knot_continuity(seam_corner)) {
+    BOOST_TEST(k.multiplicity == 1);
+    BOOST_TEST(k.joint.C == 1);
+    BOOST_TEST(k.joint.G >= 1);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_line_meets_an_arc_tangentially) {
+  // The line (-2, 0) -> (0, 0), then the exact quarter circle of radius 1/2 about (0, 1/2)
+  // from (0, 0), counter-clockwise: the same tangent (+x), curvature 0 against 2: G1, not G2.
+  const BSpline<2> line(1, {0, 0, 1, 1}, {Vec2{{-2, 0}}, Vec2{{0, 0}}});
+  const BSpline<2> arc = nurbs_arc(Vec2{{0, 0.5}}, 0.5, -std::numbers::pi / 2, std::numbers::pi / 2);
+  const auto j = chain_continuity<2>({{&line, false}, {&arc, false}}, false);
+  BOOST_TEST_REQUIRE(j.size() == 1u);
+  BOOST_TEST(j[0].gap <= 1e-16);
+  BOOST_TEST(j[0].angle_deg <= 1e-12);
+  BOOST_TEST(j[0].G == 1);
+  BOOST_TEST(j[0].curvature_in == 0.0);
+  BOOST_TEST(j[0].curvature_out == 2.0, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(j[0].curvature_rel == 1.0);
+  BOOST_TEST(j[0].reason == "straight on one side, curved on the other");
 }
 
 BOOST_AUTO_TEST_CASE(chains_respect_orientation) {
