@@ -68,6 +68,28 @@ BOOST_AUTO_TEST_CASE(seams) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(coincident_poles_and_zero_length_curves) {
+  // A cubic whose first two poles coincide: C'(0) = 3 (P1 - P0) = 0, the tangent from
+  // C''(0) = 6 (P2 - 2 P1 + P0), along +x: the line before it joins it G1, with the reason.
+  const BSpline<2> line(1, {0, 0, 1, 1}, {Vec2{{-1, 0}}, Vec2{{0, 0}}});
+  const BSpline<2> doubled(3, {0, 0, 0, 0, 1, 1, 1, 1}, {Vec2{{0, 0}}, Vec2{{0, 0}}, Vec2{{1, 0}}, Vec2{{2, 1}}});
+  const auto j = chain_continuity<2>({{&line, false}, {&doubled, false}}, false);
+  BOOST_TEST(j[0].G == 1);
+  BOOST_TEST(j[0].angle_deg == 0.0);
+  BOOST_TEST(!j[0].speed_ratio.has_value());
+  BOOST_TEST(j[0].reason.starts_with("first derivative vanishes"));
+  // A curve of zero length (all its poles at one point) inside a wire: G0 on both sides.
+  const BSpline<2> point(2, {0, 0, 0, 1, 1, 1}, {Vec2{{0, 0}}, Vec2{{0, 0}}, Vec2{{0, 0}}});
+  const auto z = chain_continuity<2>({{&line, false}, {&point, false}, {&doubled, false}}, false);
+  BOOST_TEST_REQUIRE(z.size() == 2u);
+  BOOST_TEST(z[0].G == 0);
+  BOOST_TEST(z[0].reason == "zero-length curve going out");
+  BOOST_TEST(z[1].G == 0);
+  BOOST_TEST(z[1].reason == "zero-length curve coming in");
+  BOOST_TEST_REQUIRE(seam_continuity(point).has_value());  // its ends meet: a seam, G0 at best
+  BOOST_TEST(seam_continuity(point)->G == 0);
+}
+
 BOOST_AUTO_TEST_CASE(a_line_meets_an_arc_tangentially) {
   // The line (-2, 0) -> (0, 0), then the exact quarter circle of radius 1/2 about (0, 1/2)
   // from (0, 0), counter-clockwise: the same tangent (+x), curvature 0 against 2: G1, not G2.
