@@ -1,0 +1,40 @@
+// A certified bound on how far a Bézier curve strays from a chord: the distance from every
+// point of the curve over a parameter range to the segment [A, B], bounded above from its
+// control points, tightly enough to tessellate with close to the fewest points.
+//
+// With c the unit chord, each control point splits into s_i = (Q_i - A).c along the chord and
+// W_i = (Q_i - A) - s_i c across it. The curve's distance to the segment is at most
+// sqrt(across^2 + beyond^2), where beyond is how far the s_i leave [0, |B - A|] (convex hull)
+// and across bounds |W(u)|, W(u) = N(u) / w(u) with N = sum w_i W_i B_i. N is split exactly
+// into its chord-end interpolant and u (1 - u) G(u), G of degree n - 2 (the error of linear
+// interpolation in Bernstein form), so across <= max over u of
+// ((1 - u) |N_0| + u |N_n| + u (1 - u) max |G_j|) / ((1 - u) w_0 + u w_n + u (1 - u) min H_j),
+// H the same split of the weights; the maximum of that ratio of quadratics is found in
+// closed form. The bound is exact for a parabola's and a circular arc's sagitta and tends
+// to the true deviation as the range shrinks; the convex-hull bound max |W_i| is kept where
+// it is smaller or the denominator is not positive. Rounding: the bound adds 8 (n + 2) eps
+// times the largest coordinate, which covers the subdivision and the arithmetic here.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "castel/bezier.hpp"
+
+namespace castel {
+
+/// The homogeneous control points (w P, w) of the Bézier curve `h` restricted to
+/// [u0, u1] ⊂ [0, 1] (de Casteljau twice), reparametrised over [0, 1].
+template <int D>
+std::vector<Vec<D + 1>> restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1);
+
+/// The certified bound of the header's comment for the curve with homogeneous control points
+/// `h` (all of it) and the segment [A, B].
+template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B);
+
+/// The same for `curve` over [u0, u1].
+template <int D>
+double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const Vec<D>& A, const Vec<D>& B);
+
+}  // namespace castel

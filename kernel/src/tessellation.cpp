@@ -1,0 +1,474 @@
+#include "castel/tessellation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <string>
+
+#include "castel/bspline_decomposition.hpp"
+#include "castel/chord_deviation.hpp"
+#include "castel/error.hpp"
+#include "castel/format.hpp"
+
+namespace castel {
+
+namespace {
+
+// 5-point Gauss–Legendre on [-1, 1] (Abramowitz and Stegun, Table 25.4).
+constexpr std::array<double, 3> gl5_x = {0.0, 0.5384693101056830910363144, 0.9061798459386639927976269};
+constexpr std::array<double, 3> gl5_w = {0.5688888888888888888888889, 0.4786286704993664680412915,
+                                         0.2369268850561890875142640};
+
+template <int D>
+struct Piece {
+  std::vector<Vec<D + 1>> h;  // homogeneous control points
+  double first, last;         // the B-spline's parameters it covers
+  double local(double t) const { return std::clamp((t - first) / (last - first), 0.0, 1.0); }
+};
+
+template <int D>
+Vec<D> project(const Vec<D + 1>& h) {
+  Vec<D> p;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = h[k] / h[static_cast<std::size_t>(D)];
+  return p;
+}
+
+// C, C' and C'' with respect to the piece's own u, in plain double (placement only; the
+// certificate and the vertices do not use these): de Casteljau down to three homogeneous
+// points, their quadratic's derivatives, and the quotient rule.
+template <int D>
+std::array<Vec<D>, 3> piece_derivatives(const std::vector<Vec<D + 1>>& h, double u) {
+  const std::size_t n = h.size() - 1;
+  Vec<D + 1> a, a1, a2;
+  if (n == 1) {
+    a = (1 - u) * h[0] + u * h[1];
+    a1 = h[1] - h[0];
+  } else {
+    std::vector<Vec<D + 1>> q(h);
+    for (std::size_t r = 1; r + 2 <= n; ++r)
+      for (std::size_t i = 0; i + r <= n; ++i) q[i] = (1 - u) * q[i] + u * q[i + 1];
+    const Vec<D + 1> l = (1 - u) * q[0] + u * q[1], r = (1 - u) * q[1] + u * q[2];
+    const double dn = static_cast<double>(n);
+    a = (1 - u) * l + u * r;
+    a1 = dn * (r - l);
+    a2 = dn * (dn - 1) * (q[2] - 2.0 * q[1] + q[0]);
+  }
+  const std::size_t w = static_cast<std::size_t>(D);
+  const Vec<D> c = project<D>(a);
+  Vec<D> d1, d2;
+  for (std::size_t k = 0; k < w; ++k) d1[k] = (a1[k] - a1[w] * c[k]) / a[w];
+  for (std::size_t k = 0; k < w; ++k) d2[k] = (a2[k] - 2 * a1[w] * d1[k] - a2[w] * c[k]) / a[w];
+  return {c, d1, d2};
+}
+
+// sqrt(curvature) |C'|: the density of N* (sqrt(k) ds) per unit of u.
+template <int D>
+double sqrt_curvature_density(const std::vector<Vec<D + 1>>& h, double u) {
+  const auto d = piece_derivatives<D>(h, u);
+  const double speed = norm(d[1]);
+  if (!(speed > 0)) return 0;
+  return std::sqrt(cross_norm(d[1], d[2]) / speed);
+}
+
+template <int D>
+double gauss5(const std::vector<Vec<D + 1>>& h, double a, double b) {
+  const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+  double s = gl5_w[0] * sqrt_curvature_density<D>(h, m);
+  for (std::size_t i = 1; i < 3; ++i)
+    s += gl5_w[i] * (sqrt_curvature_density<D>(h, m - r * gl5_x[i]) + sqrt_curvature_density<D>(h, m + r * gl5_x[i]));
+  return s * r;
+}
+
+// The integral of sqrt(k) ds over [a, b] of the piece, adaptively to `tol` (absolute), with
+// the breakpoints and the integral's running sum at each (for the inverse).
+template <int D>
+void integrate(const std::vector<Vec<D + 1>>& h, double a, double b, double whole, double tol, int depth,
+               std::vector<std::pair<double, double>>& table) {
+  const double m = 0.5 * (a + b);
+  const double left = gauss5<D>(h, a, m), right = gauss5<D>(h, m, b);
+  if (std::abs(left + right - whole) <= tol || depth >= 24) {
+    table.emplace_back(m, table.back().second + left);
+    table.emplace_back(b, table.back().second + right);
+    return;
+  }
+  integrate<D>(h, a, m, left, 0.5 * tol, depth + 1, table);
+  integrate<D>(h, m, b, right, 0.5 * tol, depth + 1, table);
+}
+
+// The running integral of sqrt(k) ds over the pieces, in the B-spline's parameter: pairs
+// (t, S(t)), increasing in t, S from 0.
+template <int D>
+std::vector<std::pair<double, double>> sqrt_curvature_table(const std::vector<Piece<D>>& pieces, double relative) {
+  std::vector<std::pair<double, double>> table{{pieces.front().first, 0.0}};
+  for (const auto& p : pieces) {
+    std::vector<std::pair<double, double>> local{{0.0, 0.0}};
+    const double whole = gauss5<D>(p.h, 0, 1);
+    integrate<D>(p.h, 0, 1, whole, std::max(relative * whole, 1e-300), 0, local);
+    const double base = table.back().second;
+    for (std::size_t i = 1; i < local.size(); ++i)
+      table.emplace_back(p.first + local[i].first * (p.last - p.first), base + local[i].second);
+  }
+  return table;
+}
+
+// S(t) and its inverse on the table, linearly between breakpoints.
+double table_value(const std::vector<std::pair<double, double>>& table, double t) {
+  const auto it = std::lower_bound(table.begin(), table.end(), t,
+                                   [](const auto& e, double x) { return e.first < x; });
+  if (it == table.begin()) return table.front().second;
+  if (it == table.end()) return table.back().second;
+  const auto& [t1, s1] = *it;
+  const auto& [t0, s0] = *(it - 1);
+  return t1 > t0 ? s0 + (s1 - s0) * (t - t0) / (t1 - t0) : s1;
+}
+
+double table_parameter(const std::vector<std::pair<double, double>>& table, double s) {
+  const auto it = std::lower_bound(table.begin(), table.end(), s,
+                                   [](const auto& e, double x) { return e.second < x; });
+  if (it == table.begin()) return table.front().first;
+  if (it == table.end()) return table.back().first;
+  const auto& [t1, s1] = *it;
+  const auto& [t0, s0] = *(it - 1);
+  return s1 > s0 ? t0 + (t1 - t0) * (s - s0) / (s1 - s0) : t0;
+}
+
+template <int D>
+std::vector<Piece<D>> pieces_of(const BSpline<D>& curve) {
+  std::vector<Piece<D>> out;
+  for (const auto& b : decompose_to_bezier(curve)) out.push_back({b.curve.homogeneous(), b.first, b.last});
+  return out;
+}
+
+// Cusps: zeros of C' inside the pieces, where the hodograph's numerator w A' - w' A (a
+// Bernstein polynomial of degree 2n - 1, the product rule on Bernstein forms; for a
+// polynomial piece simply n (P_{i+1} - P_i)) reaches the origin. The control points' box
+// excludes the origin almost everywhere; where it does not, de Casteljau halves it, down to a
+// box below 1e-10 of the hodograph's size, which is taken as a zero.
+template <int D>
+std::vector<Vec<D>> hodograph_numerator(const std::vector<Vec<D + 1>>& h) {
+  const std::size_t n = h.size() - 1, w = static_cast<std::size_t>(D);
+  std::vector<Vec<D + 1>> d(n);  // A' and w' in degree n - 1 (without the factor n)
+  for (std::size_t i = 0; i < n; ++i) d[i] = h[i + 1] - h[i];
+  bool rational = false;
+  for (const auto& p : h) rational = rational || p[w] != h[0][w];
+  if (!rational) {
+    std::vector<Vec<D>> out(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < w; ++k) out[i][k] = d[i][k] / h[0][w];
+    return out;
+  }
+  // (w A' - w' A) in degree 2n - 1: sum over i + j = k of C(n, i) C(n-1, j) / C(2n-1, k)
+  // (w_i d_j - dw_j A_i).
+  const std::size_t m = 2 * n - 1;
+  std::vector<Vec<D>> out(m + 1);
+  const auto binomial = [](std::size_t a, std::size_t b) {
+    double r = 1;
+    for (std::size_t i = 1; i <= b; ++i) r = r * static_cast<double>(a - b + i) / static_cast<double>(i);
+    return r;
+  };
+  for (std::size_t i = 0; i <= n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      const double f = binomial(n, i) * binomial(n - 1, j) / binomial(m, i + j);
+      for (std::size_t k = 0; k < w; ++k) out[i + j][k] += f * (h[i][w] * d[j][k] - d[j][w] * h[i][k]);
+    }
+  return out;
+}
+
+template <int D>
+void find_zeros(std::vector<Vec<D>> q, double a, double b, double size, int depth, std::vector<double>& zeros) {
+  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+    double lo = q[0][k], hi = q[0][k];
+    for (const auto& p : q) lo = std::min(lo, p[k]), hi = std::max(hi, p[k]);
+    if (lo > 0 || hi < 0) return;  // the box misses the origin
+  }
+  double extent = 0;
+  for (const auto& p : q) extent = std::max(extent, distance(p, q[0]));
+  if (extent <= 1e-10 * size || depth >= 60) {
+    zeros.push_back(0.5 * (a + b));
+    return;
+  }
+  std::vector<Vec<D>> right = q;
+  const std::size_t n = q.size() - 1;
+  for (std::size_t r = 1; r <= n; ++r)
+    for (std::size_t i = n; i >= r; --i) q[i] = 0.5 * (q[i - 1] + q[i]);
+  for (std::size_t r = 1; r <= n; ++r)
+    for (std::size_t i = 0; i + r <= n; ++i) right[i] = 0.5 * (right[i] + right[i + 1]);
+  const double m = 0.5 * (a + b);
+  find_zeros<D>(std::move(q), a, m, size, depth + 1, zeros);
+  find_zeros<D>(std::move(right), m, b, size, depth + 1, zeros);
+}
+
+template <int D>
+std::vector<double> cusps(const std::vector<Piece<D>>& pieces) {
+  std::vector<double> out;
+  for (const auto& p : pieces) {
+    auto q = hodograph_numerator<D>(p.h);
+    double size = 0;
+    for (const auto& v : q) size = std::max(size, norm(v));
+    if (!(size > 0)) continue;  // a point: no direction at all
+    std::vector<double> zeros;
+    find_zeros<D>(std::move(q), 0.0, 1.0, size, 0, zeros);
+    for (double u : zeros) {
+      const double t = u < 1e-9 ? p.first : u > 1 - 1e-9 ? p.last : p.first + u * (p.last - p.first);
+      if (out.empty() || t - out.back() > 1e-9 * (p.last - p.first)) out.push_back(t);
+    }
+  }
+  return out;
+}
+
+template <int D>
+struct Tessellator {
+  const BSpline<D>& curve;
+  const TessellationOptions& options;
+  std::vector<Piece<D>> pieces;
+  std::vector<std::pair<double, double>> table;
+
+  std::size_t piece_index(double t) const {
+    const auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
+                                     [](double x, const Piece<D>& p) { return x < p.last; });
+    return std::min(static_cast<std::size_t>(it - pieces.begin()), pieces.size() - 1);
+  }
+
+  // The kernel's correctly rounded point at t; one-sided from the left at a chord's end.
+  Vec<D> point(double t, bool left = false) const {
+    return curve.evaluate(t, Extrapolation::error, left ? Side::left : Side::right);
+  }
+
+  // The certified bound on [a, b] against the chord A B, over every piece it crosses.
+  double bound(double a, double b, const Vec<D>& A, const Vec<D>& B) const {
+    double e = 0;
+    for (std::size_t k = piece_index(a); k < pieces.size() && pieces[k].first < b; ++k) {
+      const Piece<D>& p = pieces[k];
+      const double u0 = p.local(std::max(a, p.first)), u1 = p.local(std::min(b, p.last));
+      if (!(u1 > u0)) continue;
+      const auto part = restrict_homogeneous<D>(std::span<const Vec<D + 1>>(p.h), u0, u1);
+      e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(part), A, B));
+    }
+    return e;
+  }
+
+  // n + 1 parameters over [ta, tb] at equal steps of the sqrt(k) integral (equal steps of t
+  // where the run is straight).
+  std::vector<double> initial(double ta, double tb, std::size_t n) const {
+    const double sa = table_value(table, ta), sb = table_value(table, tb);
+    std::vector<double> t(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) {
+      const double f = static_cast<double>(i) / static_cast<double>(n);
+      t[i] = sb > sa ? table_parameter(table, sa + f * (sb - sa)) : ta + f * (tb - ta);
+    }
+    t.front() = ta, t.back() = tb;
+    return strictly_increasing(std::move(t), ta, tb);
+  }
+
+  static std::vector<double> strictly_increasing(std::vector<double> t, double ta, double tb) {
+    // Placement by interpolation can repeat a parameter where the integral is flat: spread.
+    for (std::size_t i = 1; i + 1 < t.size(); ++i)
+      if (!(t[i] > t[i - 1]) || !(t[i] < tb)) {
+        for (std::size_t j = 0; j < t.size(); ++j)
+          t[j] = ta + (tb - ta) * static_cast<double>(j) / static_cast<double>(t.size() - 1);
+        break;
+      }
+    return t;
+  }
+
+  // n + 1 parameters at equal steps of z = the running sum of sqrt(e_i), linear within each
+  // segment: the equidistribution of e ~ c dt^2 (each new chord's bound near (Z / n)^2).
+  static std::vector<double> redistribute(const std::vector<double>& t, const std::vector<double>& e, std::size_t n) {
+    std::vector<double> z(t.size(), 0.0);
+    for (std::size_t i = 0; i + 1 < t.size(); ++i) z[i + 1] = z[i] + std::sqrt(std::max(e[i], 0.0));
+    const double ta = t.front(), tb = t.back();
+    if (!(z.back() > 0)) {
+      std::vector<double> u(n + 1);
+      for (std::size_t i = 0; i <= n; ++i) u[i] = ta + (tb - ta) * static_cast<double>(i) / static_cast<double>(n);
+      return u;
+    }
+    std::vector<double> out(n + 1);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i <= n; ++i) {
+      const double target = z.back() * static_cast<double>(i) / static_cast<double>(n);
+      while (j + 2 < z.size() && z[j + 1] < target) ++j;
+      const double dz = z[j + 1] - z[j];
+      out[i] = dz > 0 ? t[j] + (t[j + 1] - t[j]) * std::clamp((target - z[j]) / dz, 0.0, 1.0) : t[j];
+    }
+    out.front() = ta, out.back() = tb;
+    return strictly_increasing(std::move(out), ta, tb);
+  }
+
+  struct Run {
+    std::vector<double> t, e;
+  };
+
+  std::vector<double> bounds(const std::vector<double>& t) const {
+    std::vector<double> e(t.size() - 1);
+    Vec<D> a = point(t[0]);
+    for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+      const Vec<D> b = point(t[i + 1], true);
+      e[i] = bound(t[i], t[i + 1], a, b);
+      a = b;
+    }
+    return e;
+  }
+
+  // The fewest chords over [ta, tb] whose bounds are all within the tolerance: start from N*
+  // (its ceiling), equidistribute on the bounds, raise the count to what they predict
+  // (ceil(Z / sqrt(tol))) until every bound holds, then try one chord fewer.
+  Run run(double ta, double tb, std::size_t minimum) const {
+    const double tol = options.tolerance;
+    const double sa = table_value(table, ta), sb = table_value(table, tb);
+    std::size_t n = std::max<std::size_t>(
+        minimum, static_cast<std::size_t>(std::ceil((sb - sa) / std::sqrt(8 * tol) * (1 - 1e-12))));
+    n = std::max<std::size_t>(n, 1);
+    std::vector<double> t = initial(ta, tb, n);
+    std::vector<double> e = bounds(t);
+    int stalled = 0;
+    for (;;) {
+      if (*std::max_element(e.begin(), e.end()) <= tol) break;
+      double z = 0;
+      for (double x : e) z += std::sqrt(x);
+      const auto predicted = static_cast<std::size_t>(std::ceil(z / std::sqrt(tol)));
+      if (predicted > n || ++stalled > 8) {
+        n = std::max(predicted, n + 1);
+        stalled = 0;
+      }
+      if (n + 1 > options.max_points) return {t, e};  // the caller reports the count
+      t = redistribute(t, e, n);
+      e = bounds(t);
+    }
+    // One chord fewer, equidistributed, where the bounds leave room for it.
+    if (n > minimum) {
+      double z = 0;
+      for (double x : e) z += std::sqrt(x);
+      if (z / static_cast<double>(n - 1) <= std::sqrt(tol)) {
+        std::vector<double> t2 = redistribute(t, e, n - 1), e2 = bounds(t2);
+        for (int k = 0; k < 4 && *std::max_element(e2.begin(), e2.end()) > tol; ++k) {
+          t2 = redistribute(t2, e2, n - 1);
+          e2 = bounds(t2);
+        }
+        if (*std::max_element(e2.begin(), e2.end()) <= tol) return {t2, e2};
+      }
+    }
+    return {t, e};
+  }
+};
+
+void check_positive(const char* name, double x) {
+  if (!(std::isfinite(x) && x > 0)) throw Error(std::string(name) + " = " + fmt_number(x) + " must be finite and > 0");
+}
+
+template <int D>
+double angle_deg(const Vec<D>& a, const Vec<D>& b, const Vec<D>& c) {
+  const Vec<D> u = b - a, v = c - b;
+  const double nu = norm(u), nv = norm(v);
+  if (!(nu > 0 && nv > 0)) return 0;
+  return std::atan2(cross_norm(u, v), dot(u, v)) * 180 / std::numbers::pi;
+}
+
+}  // namespace
+
+template <int D>
+double optimal_segment_count(const BSpline<D>& curve, double tolerance) {
+  check_positive("tolerance", tolerance);
+  const auto pieces = pieces_of(curve);
+  return sqrt_curvature_table(pieces, 1e-10).back().second / std::sqrt(8 * tolerance);
+}
+
+template <int D>
+Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& options) {
+  check_positive("tolerance", options.tolerance);
+  if (options.max_angle_deg) check_positive("max_angle_deg", *options.max_angle_deg);
+  if (options.max_length) check_positive("max_length", *options.max_length);
+  if (options.min_points > options.max_points)
+    throw Error("min_points = " + std::to_string(options.min_points) + " is above max_points = " +
+                std::to_string(options.max_points));
+  Tessellator<D> tess{curve, options, pieces_of(curve), {}};
+  // Below the rounding of the coordinates no bound can certify a chord.
+  double coordinate = 0;
+  for (const auto& p : curve.poles())
+    for (double x : p.c) coordinate = std::max(coordinate, std::abs(x));
+  const double floor = 64 * std::numeric_limits<double>::epsilon() * coordinate * (curve.degree() + 2);
+  if (options.tolerance <= floor)
+    throw Error("tolerance = " + fmt_number(options.tolerance) + " is below what doubles resolve at these coordinates (" +
+                fmt_number(floor) + ")");
+  tess.table = sqrt_curvature_table(tess.pieces, 1e-4);
+  Tessellation<D> out;
+  out.optimal_segments = tess.table.back().second / std::sqrt(8 * options.tolerance);
+  const Domain dom = curve.domain();
+  // Forced vertices: the ends, knots of multiplicity >= degree, cusps.
+  std::vector<double> forced{dom.first};
+  for (const auto& [t, m] : curve.interior_knots())
+    if (m >= curve.degree()) forced.push_back(t);
+  for (double t : cusps(tess.pieces))
+    if (t > dom.first && t < dom.last) forced.push_back(t);
+  forced.push_back(dom.last);
+  std::sort(forced.begin(), forced.end());
+  forced.erase(std::unique(forced.begin(), forced.end()), forced.end());
+  // A closed run needs two chords (one chord would join a point to itself).
+  const bool closed = forced.size() == 2 && distance(tess.point(dom.first), tess.point(dom.last, true)) <=
+                                                options.tolerance;
+  const auto needed = static_cast<double>(forced.size() - 1) + out.optimal_segments;
+  if (needed + 1 > static_cast<double>(options.max_points))
+    throw Error("tolerance = " + fmt_number(options.tolerance) + " needs about " +
+                fmt_number(std::ceil(needed + 1)) + " points, above max_points = " + std::to_string(options.max_points));
+  std::vector<double> params{dom.first};
+  std::vector<double> bounds;
+  for (std::size_t r = 0; r + 1 < forced.size(); ++r) {
+    auto [t, e] = tess.run(forced[r], forced[r + 1], closed ? 2 : 1);
+    if (params.size() + t.size() - 1 > options.max_points) {
+      throw Error("tolerance = " + fmt_number(options.tolerance) + " needs more than max_points = " +
+                  std::to_string(options.max_points) + " points");
+    }
+    params.insert(params.end(), t.begin() + 1, t.end());
+    bounds.insert(bounds.end(), e.begin(), e.end());
+    out.forced.push_back(params.size() - 1);
+  }
+  out.forced.insert(out.forced.begin(), 0);
+  // The optional limits and the minimum count split chords at their middle parameter until
+  // they hold; each new chord is certified afresh.
+  const auto split = [&](std::size_t i) {
+    const double m = 0.5 * (params[i] + params[i + 1]);
+    params.insert(params.begin() + static_cast<std::ptrdiff_t>(i + 1), m);
+    bounds.insert(bounds.begin() + static_cast<std::ptrdiff_t>(i + 1), 0.0);
+    for (auto& f : out.forced)
+      if (f > i) ++f;
+    for (std::size_t k = i; k <= i + 1; ++k)
+      bounds[k] = tess.bound(params[k], params[k + 1], tess.point(params[k]), tess.point(params[k + 1], true));
+  };
+  const auto is_forced = [&](std::size_t i) { return std::binary_search(out.forced.begin(), out.forced.end(), i); };
+  for (bool changed = true; changed && params.size() < options.max_points;) {
+    changed = false;
+    for (std::size_t i = 0; i + 1 < params.size() && params.size() < options.max_points; ++i) {
+      const Vec<D> a = tess.point(params[i]), b = tess.point(params[i + 1], true);
+      if (options.max_length && distance(a, b) > *options.max_length && params[i + 1] > params[i]) {
+        split(i);
+        changed = true;
+      } else if (options.max_angle_deg && i > 0 && !is_forced(i) &&
+                 angle_deg(tess.point(params[i - 1]), a, b) > *options.max_angle_deg) {
+        split(i);
+        split(i - 1);
+        changed = true;
+      }
+    }
+  }
+  while (params.size() < options.min_points) {
+    std::size_t widest = 0;
+    for (std::size_t i = 1; i + 1 < params.size(); ++i)
+      if (params[i + 1] - params[i] > params[widest + 1] - params[widest]) widest = i;
+    split(widest);
+  }
+  out.params = std::move(params);
+  for (std::size_t i = 0; i < out.params.size(); ++i)
+    out.points.push_back(tess.point(out.params[i], i + 1 == out.params.size()));
+  out.deviation_bounds = std::move(bounds);
+  out.max_deviation = *std::max_element(out.deviation_bounds.begin(), out.deviation_bounds.end());
+  return out;
+}
+
+template double optimal_segment_count<2>(const BSpline<2>&, double);
+template double optimal_segment_count<3>(const BSpline<3>&, double);
+template Tessellation<2> tessellate<2>(const BSpline<2>&, const TessellationOptions&);
+template Tessellation<3> tessellate<3>(const BSpline<3>&, const TessellationOptions&);
+
+}  // namespace castel
