@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "castel 0.1.0");
   std::map<const CLI::App*, castel::cli::Action> actions;
   for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert, castel::cli::add_fit,
-                    castel::cli::add_analyze
+                    castel::cli::add_analyze, castel::cli::add_tessellate
 #if CASTEL_CLI_WITH_VERIFY
                     , castel::cli::add_verify
 #endif
