@@ -39,7 +39,7 @@ BOOST_AUTO_TEST_CASE(uniform_parameters_include_both_ends) {
   BOOST_TEST(u.front() == 0.1);
   BOOST_TEST(u.back() == 0.7);
   for (std::size_t i = 0; i + 1 < u.size(); ++i) BOOST_TEST(u[i + 1] - u[i] == 0.1, boost::test_tools::tolerance(1e-14));
-  // -0.1 + (1e-17 - -0.1) rounds to 0: the last parameter is set to the domain's end exactly.
+  // -0.1 + (1e-17 - -0.1) rounds to 1.39e-17: the last parameter is set to the domain's end exactly.
   const auto v = uniform_parameters({-0.1, 1e-17}, 3);
   BOOST_TEST(v.back() == 1e-17);
   BOOST_TEST(error_message([] { uniform_parameters({0, 1}, 1); }) == "n = 1 must be >= 2 (both ends are samples)");
