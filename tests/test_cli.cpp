@@ -593,3 +593,218 @@ BOOST_AUTO_TEST_CASE(analyze_gives_the_curvature_combs) {
   BOOST_TEST(text.code == 2);
   BOOST_TEST(text.err == "castel: error: --comb: the comb data is JSON; add --format json\n", text.err);
 }
+
+// castel tessellate: DESIGN.md's JSON and more, the other formats well formed, errors exit 2.
+namespace {
+
+// Two 3D Bézier curves chained by a wire whose joint has a gap of 0.01.
+const char* const gapped_wire =
+    R"({"castel": 1, "curves": [{"name": "a", "kind": "bezier", "poles": [[0, 0, 0], [1, 1, 0], [2, 0, 1]]},
+                                {"name": "b", "kind": "bezier", "poles": [[2, 0, 1.01], [3, 1, 1], [4, 0, 0]]}],
+        "wires": [{"name": "w", "curves": ["a", "b"]}]})";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find('\n', at);
+    out.push_back(text.substr(at, end - at));
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(tessellate_json_has_the_designs_fields) {
+  const Run r = cli("tessellate " + sample + " --tol 0.01");
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j["tol"].get<double>() == 0.01);
+  BOOST_TEST(j["units"] == "mm");
+  BOOST_TEST_REQUIRE(j["curves"].size() == 6u);
+  for (const auto& c : j["curves"]) {
+    const std::size_t n = c["points"].size();
+    BOOST_TEST(n >= 2u);
+    BOOST_TEST(c["params"].size() == n);
+    BOOST_TEST(c["deviation_bounds"].size() == n - 1);
+    BOOST_TEST(c["segments"].get<std::size_t>() == n - 1);
+    BOOST_TEST(c["max_deviation"].get<double>() <= 0.01);
+    double largest = 0;
+    for (const auto& b : c["deviation_bounds"]) largest = std::max(largest, b.get<double>());
+    BOOST_TEST(c["max_deviation"].get<double>() == largest);
+    BOOST_TEST(c["n_star"].get<double>() >= 0.0);
+    BOOST_TEST(c["forced"][0].get<std::size_t>() == 0u);
+    for (std::size_t i = 0; i + 1 < n; ++i) BOOST_TEST(c["params"][i].get<double>() < c["params"][i + 1].get<double>());
+  }
+  // hood: poles (0,0) (40,12) (90,20) (140,24), curved: N* > 0 and at least N* segments, near it.
+  const auto& hood = j["curves"][0];
+  BOOST_TEST(hood["name"] == "hood");
+  BOOST_TEST(hood["points"][0] == nlohmann::json::parse("[0.0, 0.0]"));
+  BOOST_TEST(hood["points"].back() == nlohmann::json::parse("[140.0, 24.0]"));
+  BOOST_TEST(hood["n_star"].get<double>() > 4.0);
+  BOOST_TEST(hood["segments"].get<double>() <= 1.5 * hood["n_star"].get<double>() + 2);
+  // The sample's wire is closed and meets at every joint: watertight, its last point its first.
+  BOOST_TEST_REQUIRE(j["wires"].size() == 1u);
+  const auto& w = j["wires"][0];
+  BOOST_TEST(w["name"] == "side_silhouette");
+  BOOST_TEST(w["closed"] == true);
+  BOOST_TEST(w["watertight"] == true);
+  BOOST_TEST(w["points"].front() == w["points"].back());
+  BOOST_TEST(w["joints"].size() == w["curves"].size());
+  // --curve: one curve, no wire; -o writes the file.
+  const std::string out = std::string(CASTEL_TEST_TMP) + "/hood.tess.json";
+  const Run one = cli("tessellate " + sample + " --tol 0.01 --curve hood -o " + out);
+  BOOST_TEST_REQUIRE(one.code == 0, one.err);
+  BOOST_TEST(one.out.empty());
+  std::ifstream f(out);
+  const auto k = nlohmann::json::parse(f);
+  BOOST_TEST(k["curves"].size() == 1u);
+  BOOST_TEST(k["curves"][0]["points"] == hood["points"]);
+  BOOST_TEST(k["wires"].empty());
+  // The options reach the tessellation: a length limit gives more, shorter segments.
+  const Run limited = cli("tessellate " + sample + " --tol 0.01 --curve hood --max-len 5 --angle 2 --min-points 40");
+  BOOST_TEST_REQUIRE(limited.code == 0, limited.err);
+  const auto lj = nlohmann::json::parse(limited.out);
+  const auto& lp = lj["curves"][0]["points"];
+  BOOST_TEST(lp.size() >= 40u);
+  for (std::size_t i = 0; i + 1 < lp.size(); ++i)
+    BOOST_TEST(std::hypot(lp[i + 1][0].get<double>() - lp[i][0].get<double>(),
+                          lp[i + 1][1].get<double>() - lp[i][1].get<double>()) <= 5.0);
+}
+
+BOOST_AUTO_TEST_CASE(tessellate_wires_report_their_gaps) {
+  const std::string doc = write_tmp("gapped.json", gapped_wire);
+  const auto fine = nlohmann::json::parse(cli("tessellate " + doc + " --tol 0.001").out);
+  const auto& w = fine["wires"][0];
+  BOOST_TEST(w["watertight"] == false);
+  BOOST_TEST(w["closed"] == false);
+  BOOST_TEST(w["joints"][0]["shared"] == false);
+  BOOST_TEST(w["joints"][0]["gap"].get<double>() == 0.01, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(w["points"].size() == fine["curves"][0]["points"].size() + fine["curves"][1]["points"].size());
+  const auto coarse = nlohmann::json::parse(cli("tessellate " + doc + " --tol 0.02").out);
+  const auto& v = coarse["wires"][0];
+  BOOST_TEST(v["watertight"] == true);
+  BOOST_TEST(v["joints"][0]["shared"] == true);
+  // The shared vertex is the midpoint of (2, 0, 1) and (2, 0, 1.01), once in the wire.
+  const std::size_t joint = coarse["curves"][0]["points"].size() - 1;
+  BOOST_TEST(v["points"][joint][2].get<double>() == 0.5 * (1 + 1.01));
+  BOOST_TEST(v["points"].size() == joint + coarse["curves"][1]["points"].size());
+  BOOST_TEST(v["max_deviation"].get<double>() <= 0.02 + 0.005 + 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(tessellate_csv_and_obj_are_well_formed) {
+  const auto j = nlohmann::json::parse(cli("tessellate " + sample + " --tol 0.05").out);
+  std::size_t vertices = 0;
+  for (const auto& c : j["curves"]) vertices += c["points"].size();
+  const Run c = cli("tessellate " + sample + " --tol 0.05 --format csv");
+  BOOST_TEST_REQUIRE(c.code == 0, c.err);
+  const auto rows = lines_of(c.out);
+  BOOST_TEST_REQUIRE(rows.size() == vertices + 1);
+  BOOST_TEST(rows[0] == "curve,i,t,x,y");
+  BOOST_TEST(rows[1] == "hood,0,0,0,0");
+  for (const auto& row : rows) BOOST_TEST(std::count(row.begin(), row.end(), ',') == 4, row);
+  const Run c3 = cli("tessellate " + write_tmp("gapped.json", gapped_wire) + " --tol 0.01 --format csv");
+  BOOST_TEST(lines_of(c3.out)[0] == "curve,i,t,x,y,z");
+  BOOST_TEST(lines_of(c3.out)[1] == "a,0,0,0,0,0");
+
+  const Run o = cli("tessellate " + sample + " --tol 0.05 --format obj");
+  BOOST_TEST_REQUIRE(o.code == 0, o.err);
+  std::size_t v = 0;
+  std::vector<std::vector<long>> elements;
+  for (const auto& line : lines_of(o.out)) {
+    if (line.rfind("v ", 0) == 0) {
+      ++v;
+      double x, y, z;
+      BOOST_TEST(std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3, line);
+    } else if (line.rfind("l ", 0) == 0) {
+      std::vector<long> idx;
+      for (std::size_t at = 2; at < line.size();) {
+        std::size_t used = 0;
+        idx.push_back(std::stol(line.substr(at), &used));
+        at += used;
+        while (at < line.size() && line[at] == ' ') ++at;
+      }
+      elements.push_back(idx);
+    } else {
+      BOOST_TEST((line.empty() || line[0] == '#' || line.rfind("o ", 0) == 0), line);
+    }
+  }
+  // One element per curve, then the closed wire's, which comes back to its first vertex.
+  BOOST_TEST_REQUIRE(elements.size() == j["curves"].size() + 1);
+  for (const auto& e : elements)
+    for (long i : e) BOOST_TEST((i >= 1 && i <= static_cast<long>(v)), i);
+  for (std::size_t k = 0; k < j["curves"].size(); ++k) BOOST_TEST(elements[k].size() == j["curves"][k]["points"].size());
+  BOOST_TEST(elements.back().front() == elements.back().back());
+  BOOST_TEST(elements.back().size() == j["wires"][0]["points"].size());
+  BOOST_TEST(v == vertices + j["wires"][0]["points"].size() - 1);
+}
+
+BOOST_AUTO_TEST_CASE(tessellate_svg_is_self_contained) {
+  const Run s = cli("tessellate " + sample + " --tol 0.05 --format svg");
+  BOOST_TEST_REQUIRE(s.code == 0, s.err);
+  BOOST_TEST(s.out.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\" ", 0) == 0u);
+  BOOST_TEST(s.out.size() > 7u);
+  BOOST_TEST(s.out.substr(s.out.size() - 7) == "</svg>\n");
+  // No external reference: the namespace is the only URL, no link, image, script or import.
+  for (const char* banned : {"href", "<image", "<script", "url(", "@import", "<use"})
+    BOOST_TEST(s.out.find(banned) == std::string::npos, banned);
+  BOOST_TEST(s.out.find("http") == s.out.find("http://www.w3.org/2000/svg"));
+  std::size_t polylines = 0;
+  for (std::size_t at = 0; (at = s.out.find("<polyline ", at)) != std::string::npos; ++at) ++polylines;
+  BOOST_TEST(polylines == 6u);
+  BOOST_TEST(s.out.find("vector-effect=\"non-scaling-stroke\"") != std::string::npos);
+  BOOST_TEST(s.out.find("viewBox=\"") != std::string::npos);
+  BOOST_TEST(s.out.find("-0,") == std::string::npos);
+  // y up: the hood's last point (140, 24) is drawn at (140, -24).
+  BOOST_TEST(s.out.find(" 140,-24") != std::string::npos);
+  // 3D: the view picks the coordinates drawn; the gap above the tolerance is marked.
+  const std::string doc = write_tmp("gapped.json", gapped_wire);
+  const Run xz = cli("tessellate " + doc + " --tol 0.001 --format svg --view xz");
+  BOOST_TEST_REQUIRE(xz.code == 0, xz.err);
+  BOOST_TEST(xz.out.find("points=\"0,0 ") != std::string::npos);
+  BOOST_TEST(xz.out.find(" 4,0\"") != std::string::npos);
+  BOOST_TEST(xz.out.find(" 2,-1\"") != std::string::npos);  // a's end (2, 0, 1) seen from -y
+  BOOST_TEST(xz.out.find("class=\"gap\"") != std::string::npos);
+  const Run iso = cli("tessellate " + doc + " --tol 0.001 --format svg --view iso");
+  BOOST_TEST(iso.code == 0, iso.err);
+  BOOST_TEST(iso.out.find("(view iso)") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(tessellate_bad_input_exits_2) {
+  const Run none = cli("tessellate " + sample);
+  BOOST_TEST(none.code == 2);
+  BOOST_TEST(none.err.find("--tol is required") != std::string::npos, none.err);
+  for (const std::string tol : {"0", "-1", "nan", "inf"}) {
+    const Run r = cli("tessellate " + sample + " --tol " + tol);
+    BOOST_TEST(r.code == 2, tol);
+    BOOST_TEST(r.err.rfind("castel: error: --tol = ", 0) == 0u, r.err);
+    BOOST_TEST(r.err.find("must be finite and > 0") != std::string::npos, r.err);
+  }
+  const Run word = cli("tessellate " + sample + " --tol abc");
+  BOOST_TEST(word.code == 2);
+  const Run angle = cli("tessellate " + sample + " --tol 0.1 --angle 200");
+  BOOST_TEST(angle.code == 2);
+  BOOST_TEST(angle.err == "castel: error: --angle = 200 must be in (0, 180] degrees\n");
+  const Run len = cli("tessellate " + sample + " --tol 0.1 --max-len 0");
+  BOOST_TEST(len.code == 2);
+  BOOST_TEST(len.err.rfind("castel: error: --max-len = 0 must be finite and > 0", 0) == 0u, len.err);
+  BOOST_TEST(cli("tessellate " + sample + " --tol 0.1 --min-points 1").code == 2);
+  BOOST_TEST(cli("tessellate " + sample + " --tol 0.1 --format dxf").code == 2);
+  const Run curve = cli("tessellate " + sample + " --tol 0.1 --curve nosuch");
+  BOOST_TEST(curve.code == 2);
+  BOOST_TEST(curve.err.find("nosuch") != std::string::npos, curve.err);
+  const Run view = cli("tessellate " + sample + " --tol 0.1 --format svg --view xz");
+  BOOST_TEST(view.code == 2);
+  BOOST_TEST(view.err == "castel: error: --view xz: a planar document is drawn in its own plane (xy)\n");
+  const Run json_view = cli("tessellate " + sample + " --tol 0.1 --view iso");
+  BOOST_TEST(json_view.code == 2);
+  BOOST_TEST(json_view.err == "castel: error: --view iso: only --format svg draws a view\n");
+  // A tolerance far too fine for the coordinates is refused by the tessellation, naming the curve.
+  const Run tiny = cli("tessellate " + sample + " --tol 1e-300");
+  BOOST_TEST(tiny.code == 2);
+  BOOST_TEST(tiny.err.rfind("castel: error: curve hood: tolerance = 1e-300", 0) == 0u, tiny.err);
+  const Run help = cli("tessellate --help");
+  BOOST_TEST(help.code == 0);
+  BOOST_TEST(help.out.find("castel tessellate data/samples/lecture.json --tol") != std::string::npos);
+}

@@ -29,8 +29,9 @@ std::string escaped(const std::string& text) {
 // Ten digits: far below a page pixel at any zoom a viewer offers, and half the size of 17.
 std::string number(double x) { return fmt::format("{:.10g}", x); }
 
-// The page is y down: a model point at (x, y) is drawn at (x, -y).
-std::string page(const PagePoint& p) { return fmt::format("{:.10g},{:.10g}", p.x, -p.y); }
+// The page is y down: a model point at (x, y) is drawn at (x, -y) (+ 0 turns -0 into 0).
+double flipped(double y) { return -y + 0.0; }
+std::string page(const PagePoint& p) { return fmt::format("{:.10g},{:.10g}", p.x, flipped(p.y)); }
 
 }  // namespace
 
@@ -129,7 +130,7 @@ std::string svg_drawing(const Drawing& drawing, const SvgOptions& o) {
   }
   for (const auto& m : drawing.marks) {
     out += fmt::format("<circle class=\"{}\" vector-effect=\"non-scaling-stroke\" cx=\"{}\" cy=\"{}\" r=\"{}\">",
-                       escaped(m.style), number(m.at.x), number(-m.at.y), number(radius));
+                       escaped(m.style), number(m.at.x), number(flipped(m.at.y)), number(radius));
     if (!m.title.empty()) out += "<title>" + escaped(m.title) + "</title>";
     out += "</circle>\n";
   }
