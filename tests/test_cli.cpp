@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE cli
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -477,17 +478,20 @@ BOOST_AUTO_TEST_CASE(analyze_the_bundled_sample) {
   const Run text = cli("analyze");
   BOOST_TEST(text.code == 0, text.err);
   BOOST_TEST(text.out.find("lecture.json: 7 places (5 joints, 2 knots, 0 seams): G3 0, G2 1, G1 2, G0 4, gaps 0\n"
-                            "  tolerances: position 0.001 mm, angle 0.0573 deg, curvature 1%\n") != std::string::npos,
+                            "  tolerances: position 0.001 mm, angle 0.0573 deg, curvature 1%, derivatives 0.001\n") != std::string::npos,
              text.out);
   // Worst first: the closing corner sill -> hood (163 degrees) heads the table.
   BOOST_TEST(text.out.find("place: reason\n  G0   C0   0          163.3      125.3    -          -          -         "
-                           "joint sill -> hood (wire side_silhouette): corner\n") != std::string::npos, text.out);
+                           "joint sill -> hood (wire side_silhouette): corner: tangents differ\n") != std::string::npos,
+             text.out);
   // The wire's summary: its joints and its curves' knots (the sill's corner; the shoulder is in no wire).
   BOOST_TEST(text.out.find("  1 wire, worst first:\n  G0   wire side_silhouette: closed, 5 curves; 5 joints, 1 knot, "
                            "0 seams: G3 0, G2 0, G1 2, G0 4, gaps 0; worst joint sill -> hood\n") != std::string::npos,
              text.out);
   const Run worst = cli("analyze " + sample + " --worst 2");
   BOOST_TEST(worst.out.find("  ... and 5 better places\n") != std::string::npos, worst.out);
+  const Run summaries = cli("analyze " + sample + " --worst 0");  // the summary and tolerance lines only
+  BOOST_TEST(std::count(summaries.out.begin(), summaries.out.end(), '\n') == 2, summaries.out);
   const Run json = cli("analyze " + sample + " --format json");
   BOOST_TEST(json.code == 0, json.err);
   const auto j = nlohmann::json::parse(json.out);
@@ -558,6 +562,21 @@ BOOST_AUTO_TEST_CASE(analyze_takes_the_files_unit_and_its_wires_closure) {
   BOOST_TEST(joints.size() == 2u, c.out);
   BOOST_TEST(joints[0]["G"] == -1);  // the closing joint: a gap of 1.414
   BOOST_TEST(joints[0]["gap"].get<double>() == std::sqrt(2.0), boost::test_tools::tolerance(1e-15));
+  // One curve said to be closed whose ends are apart: its closing joint is the gap.
+  const std::string one = write_tmp("one.json", R"({"castel": 1, "curves": [
+      {"name": "a", "kind": "polyline", "points": [[0, 0], [1, 0], [1, 1]]}],
+    "wires": [{"name": "w", "curves": ["a"], "closed": true}]})");
+  const auto one_file = nlohmann::json::parse(cli("analyze " + one + " --format json").out)["files"][0];
+  BOOST_TEST(one_file["joints"].size() == 1u);
+  BOOST_TEST(one_file["wires"][0]["G"] == -1);
+  // Not said, its ends apart: open, nothing measured at its closure; G and C are null.
+  const std::string unsaid = write_tmp("unsaid.json", R"({"castel": 1, "curves": [
+      {"name": "a", "kind": "bezier", "poles": [[0, 0], [1, 0], [1, 1]]}],
+    "wires": [{"name": "w", "curves": ["a"]}]})");
+  const auto unsaid_file = nlohmann::json::parse(cli("analyze " + unsaid + " --format json").out)["files"][0];
+  BOOST_TEST(unsaid_file["joints"].size() == 0u);
+  BOOST_TEST(unsaid_file["wires"][0]["closed"] == false);
+  BOOST_TEST(unsaid_file["wires"][0]["G"].is_null());
   const std::string furlongs = write_tmp("furlongs.json", R"({"castel": 1, "units": "furlong", "curves": [
       {"kind": "polyline", "points": [[0, 0], [1, 0]]}]})");
   const Run u = cli("analyze " + furlongs);

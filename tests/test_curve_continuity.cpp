@@ -78,6 +78,19 @@ BOOST_AUTO_TEST_CASE(coincident_poles_and_zero_length_curves) {
   BOOST_TEST(j[0].angle_deg == 0.0);
   BOOST_TEST(!j[0].speed_ratio.has_value());
   BOOST_TEST(j[0].reason.starts_with("first derivative vanishes"));
+  // The same wire run backwards: the cubic arrives at its doubled pole travelling along -x
+  // (C' = 0 there, the direction of travel -C'' coming in), the line leaves along -x: G1.
+  const auto back = chain_continuity<2>({{&doubled, true}, {&line, true}}, false);
+  BOOST_TEST(back[0].G == 1);
+  BOOST_TEST(back[0].angle_deg == 0.0);
+  // A cubic with a doubled pole at an interior double knot: C' = 0 on both sides, the curve
+  // passes smoothly (G1), not a cusp.
+  const BSpline<2> through(3, {0, 0, 0, 0, 1, 1, 2, 2, 2, 2},
+                           {Vec2{{-2, 1}}, Vec2{{-1, 0}}, Vec2{{0, 0}}, Vec2{{0, 0}}, Vec2{{1, 0}}, Vec2{{2, 1}}});
+  const auto k = knot_continuity(through);
+  BOOST_TEST_REQUIRE(k.size() == 1u);
+  BOOST_TEST(k[0].joint.G == 1);
+  BOOST_TEST(k[0].joint.angle_deg == 0.0);
   // A curve of zero length (all its poles at one point) inside a wire: G0 on both sides.
   const BSpline<2> point(2, {0, 0, 0, 1, 1, 1}, {Vec2{{0, 0}}, Vec2{{0, 0}}, Vec2{{0, 0}}});
   const auto z = chain_continuity<2>({{&line, false}, {&point, false}, {&doubled, false}}, false);

@@ -149,13 +149,67 @@ BOOST_AUTO_TEST_CASE(knots_seams_and_3d) {
   BOOST_TEST(m.G == 2);
 }
 
+BOOST_AUTO_TEST_CASE(verdicts_do_not_depend_on_the_parametrisation_speed) {
+  // The parabola into the cubic (C2 G2, not G3) at speeds 1e-8 .. 1e8 (d_k times c^k, with a
+  // non-zero d3), each side seen over a knot span 1/c wide: the same G, the same curvatures.
+  for (double c : {1e-8, 1e-3, 1.0, 1e3, 1e8}) {
+    const auto r = analyse_joint<2>(scaled_speed(parabola, c), scaled_speed(cubic, c), {}, 1 / c, 1 / c);
+    BOOST_TEST(r.G == 2, "speed " << c);
+    BOOST_TEST(r.C == 2, "speed " << c);
+    BOOST_TEST(r.curvature_in == 1.0, boost::test_tools::tolerance(1e-12));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(parametric_order_capped_by_the_geometric_one) {
+  // D2 differs by 1e-4 of |D2| (C2 at the 1e-3 derivative tolerance), all of it across the
+  // tangent, where the tangential part dominates D2: the curvature differs by 10%, G1; so
+  // C is 1, not 2.
+  const D2 a{{{0, 0}}, {{1, 0}}, {{1000, 1}}, {{0, 0}}};
+  const D2 b{{{0, 0}}, {{1, 0}}, {{1000, 1.1}}, {{0, 0}}};
+  const auto r = analyse_joint<2>(a, b);
+  BOOST_TEST(r.derivative_rel[2] <= 1e-3);
+  BOOST_TEST(r.G == 1);
+  BOOST_TEST(r.C == 1);
+  // A near-reversal is named apart from a corner.
+  const D2 almost{{{0, 0}}, {{-1, 0.01}}, {{0, 0}}, {{0, 0}}};
+  BOOST_TEST(analyse_joint<2>(line, almost).reason == "near-cusp: the tangent almost reverses");
+}
+
+BOOST_AUTO_TEST_CASE(a_curvature_below_the_straight_floor_is_straight) {
+  // An inflection: curvature 1e-11 on either side, opposite: G1 without a floor, G3 with one
+  // (a bend of radius 1e11 is straight for a curve of size 100 at position 0.001: 8e-7).
+  const D2 up{{{0, 0}}, {{1, 0}}, {{0, 1e-11}}, {{0, 0}}};
+  const D2 down{{{0, 0}}, {{1, 0}}, {{0, -1e-11}}, {{0, 0}}};
+  BOOST_TEST(analyse_joint<2>(up, down).G == 1);
+  ContinuityTolerances tol;
+  tol.straight_curvature = 8e-7;
+  const auto r = analyse_joint<2>(up, down, tol);
+  BOOST_TEST(r.G == 3);
+  BOOST_TEST(r.curvature_in == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(degenerate_ends) {
-  // (t^2, 0) at 0: C' = 0, the tangent from C''; into the line: G1, reason given.
-  const D2 singular{{{0, 0}}, {{0, 0}}, {{2, 0}}, {{0, 0}}};
+  // (-t^2, 0) arriving at 0 (t < 0): C' = 0, and the direction of travel is -C'' = +x
+  // (C'(t) ~ C'' t with t < 0): into the line along +x, G1, with the reason.
+  const D2 singular{{{0, 0}}, {{0, 0}}, {{-2, 0}}, {{0, 0}}};
   const auto r = analyse_joint<2>(singular, line);
   BOOST_TEST(r.G == 1);
+  BOOST_TEST(r.angle_deg == 0.0);
   BOOST_TEST(!r.speed_ratio.has_value());
   BOOST_TEST(r.reason.starts_with("first derivative vanishes"));
+  // (t^2, 0) arriving at 0 travels along -x: into the line it turns back, a cusp; leaving
+  // along (t^2, 0) after the line is G1.
+  const D2 back{{{0, 0}}, {{0, 0}}, {{2, 0}}, {{0, 0}}};
+  BOOST_TEST(analyse_joint<2>(back, line).reason == "cusp: the tangent reverses");
+  BOOST_TEST(analyse_joint<2>(line, back).G == 1);
+  // The semicubical cusp (t^2, t^3) at a knot, both sides the same polynomial: the tangent
+  // reverses (C = 3 parametrically, a cusp geometrically).
+  const D2 semicubical{{{0, 0}}, {{0, 0}}, {{2, 0}}, {{0, 6}}};
+  const auto cusp = analyse_joint<2>(semicubical, semicubical);
+  BOOST_TEST(cusp.G == 0);
+  BOOST_TEST(cusp.angle_deg == 180.0);
+  BOOST_TEST(cusp.reason == "cusp: the tangent reverses");
+  BOOST_TEST(cusp.C == 3);
   // A zero-length curve: G0 at best.
   const D2 point{{{0, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}};
   const auto z = analyse_joint<2>(line, point);

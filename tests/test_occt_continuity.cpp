@@ -152,7 +152,7 @@ BOOST_AUTO_TEST_CASE(every_joint_of_the_real_files, *boost::unit_test::precondit
       {"aft_closure.igs", {20, 492, 0, 502, 500, 0, 0, 6, 6}},
       {"as1_ideas_bspline.stp", {498, 156, 78, 304, 304, 0, 0, 156, 156}},
       {"as1_proe_analytic.stp", {708, 140, 0, 280, 280, 0, 0, 140, 140}},
-      {"asmo_car.igs", {996, 566, 8, 298, 161, 0, 0, 565, 295}},
+      {"asmo_car.igs", {996, 566, 8, 298, 179, 0, 0, 565, 295}},
       {"b1_euclid.stp", {2326, 35, 3, 671, 297, 6, 38, 0, 0}},
       {"cornetta_horn.stp", {508, 316, 0, 416, 329, 4, 0, 34, 34}},
       {"deflettore_solidedge.igs", {88, 198, 0, 218, 149, 0, 0, 4, 4}},
@@ -165,29 +165,29 @@ BOOST_AUTO_TEST_CASE(every_joint_of_the_real_files, *boost::unit_test::precondit
       {"io1_theorem_bspline.stp", {140, 8, 0, 52, 52, 0, 0, 8, 8}},
       {"kcs_hull.igs", {70, 1896, 0, 1896, 1811, 0, 5, 1, 1}},
       {"key_k1_alias.stp", {310, 351, 0, 380, 263, 0, 0, 203, 199}},
-      {"key_k1_catia.stp", {300, 665, 0, 700, 456, 0, 0, 337, 337}},
-      {"key_k1_euclid.stp", {232, 807, 12, 844, 691, 5, 0, 22, 22}},
+      {"key_k1_catia.stp", {300, 665, 0, 700, 463, 0, 0, 337, 337}},
+      {"key_k1_euclid.stp", {232, 807, 12, 844, 695, 5, 0, 22, 22}},
       {"kvlcc2_hull.igs", {58, 1560, 0, 1563, 1478, 0, 4, 0, 0}},
       {"mars_capsule.igs", {138, 142, 4, 156, 156, 0, 0, 62, 62}},
-      {"napa_hull_patches.igs", {844, 0, 1, 1, 0, 2, 0, 0, 0}},
+      {"napa_hull_patches.igs", {844, 0, 1, 3, 0, 0, 0, 0, 0}},
       {"nozzle_cavity.igs", {28, 20, 4, 28, 28, 0, 0, 20, 20}},
-      {"occt_bearing.igs", {925, 6, 22, 90, 17, 0, 0, 0, 0}},
+      {"occt_bearing.igs", {925, 6, 22, 90, 56, 0, 0, 0, 0}},
       {"occt_hammer.igs", {208, 3744, 0, 3746, 3745, 0, 0, 0, 0}},
       {"occt_screw.stp", {44, 24, 3, 31, 19, 0, 0, 8, 8}},
       {"onera_m6_wing.stp", {42, 191, 0, 195, 108, 0, 0, 0, 0}},
-      {"onera_m6_wing_egads.igs", {46, 384, 4, 392, 221, 0, 0, 2, 2}},
+      {"onera_m6_wing_egads.igs", {46, 384, 4, 392, 226, 0, 0, 2, 2}},
       {"pro20359_face.igs", {8, 62, 0, 24, 0, 0, 0, 62, 24}},
       {"rhino_free_curves.igs", {0, 11, 0, 11, 11, 0, 0, 0, 0}},
       {"single_bspline_curve.igs", {0, 7, 0, 7, 7, 0, 0, 0, 0}},
       {"soapbox_euclid.stp", {418, 257, 0, 339, 255, 0, 0, 0, 0}},
-      {"spaceship_s1_alias.stp", {432, 403, 6, 431, 401, 2, 40, 62, 62}},
+      {"spaceship_s1_alias.stp", {432, 403, 6, 431, 403, 2, 40, 62, 62}},
       {"spaceship_s1_catia.stp", {784, 57, 0, 153, 143, 0, 16, 8, 8}},
       {"spaceship_s1_theorem.stp", {796, 344, 0, 468, 370, 0, 0, 4, 4}},
       {"splinecage.stp", {16, 27, 0, 27, 27, 0, 0, 0, 0}},
       {"strim_buc50025.igs", {28, 0, 0, 0, 0, 0, 0, 0, 0}},
-      {"surf114.igs", {16, 74, 4, 74, 58, 0, 0, 74, 70}},
-      {"t4m_prostep.stp", {102, 0, 2, 59, 21, 7, 0, 0, 0}},
-      {"turbine_euclid.stp", {244, 177, 4, 212, 75, 1, 0, 13, 13}},
+      {"surf114.igs", {16, 74, 4, 74, 74, 0, 0, 74, 70}},
+      {"t4m_prostep.stp", {102, 0, 2, 59, 35, 7, 0, 0, 0}},
+      {"turbine_euclid.stp", {244, 177, 4, 212, 77, 1, 0, 13, 13}},
       {"ventilator_catia.stp", {1580, 1049, 0, 1411, 1175, 26, 28, 16, 16}},
   };
   Counts total;
@@ -204,7 +204,7 @@ BOOST_AUTO_TEST_CASE(every_joint_of_the_real_files, *boost::unit_test::precondit
   }
   BOOST_TEST_MESSAGE("total: " << describe(total));
   BOOST_TEST(files == 40);
-  const Counts recorded_total{13196, 14475, 170, 16319, 13930, 53, 131, 1931, 1590};
+  const Counts recorded_total{13196, 14475, 170, 16321, 14037, 51, 131, 1931, 1590};
   BOOST_CHECK_MESSAGE(total == recorded_total, "total: " << describe(total) << ", recorded " << describe(recorded_total));
 }
 
@@ -266,12 +266,12 @@ BOOST_AUTO_TEST_CASE(g1_agrees_with_local_analysis, *boost::unit_test::precondit
   }
   BOOST_TEST_MESSAGE("G1 against LocalAnalysis: " << compared << " joints compared, " << explained
                      << " disagreements explained, " << disagree << " not");
-  BOOST_TEST(compared == 5563);
+  BOOST_TEST(compared == 5564);
   BOOST_TEST(explained == 6);
   BOOST_TEST(disagree == 0);
   BOOST_TEST_MESSAGE("cusps at wire joints: " << cusps << ", " << cusps_regular << " with both |D1| > EpsNul, "
                      << cusps_passed << " of them passed by OCCT's IsG1");
-  BOOST_TEST(cusps == 52);
+  BOOST_TEST(cusps == 51);
   BOOST_TEST(cusps_regular == 46);
   BOOST_TEST(cusps_passed == cusps_regular);  // every one: the issue's "IsG1 passes all cusps"
 }
@@ -426,10 +426,10 @@ BOOST_AUTO_TEST_CASE(g2_agrees_with_local_analysis, *boost::unit_test::precondit
     double eps_nul;
     int threw, not_done, compared, agree, both_g2;
   };
-  for (const Recorded& want : {Recorded{0.001, 612, 7096, 1609, 1609, 997}, Recorded{1e-9, 53, 5989, 1758, 1758, 1009}}) {
+  for (const Recorded& want : {Recorded{0.001, 612, 7096, 1577, 1577, 992}, Recorded{1e-9, 53, 5989, 1654, 1654, 999}}) {
     const G2Tally t = compare_g2(want.eps_nul);
     BOOST_TEST(t.joints == 13196);
-    BOOST_TEST(t.applicable == 1781);  // castel's: G1, no reversal, regular ends, both curvatures non-zero
+    BOOST_TEST(t.applicable == 1654);  // castel's: G1, no reversal, regular ends, both curvatures non-zero
     BOOST_TEST(t.threw == want.threw);
     BOOST_TEST(t.not_done == want.not_done);
     BOOST_TEST(t.compared == want.compared);
@@ -499,8 +499,8 @@ BOOST_AUTO_TEST_CASE(the_issues_figures_reconciled, *boost::unit_test::precondit
   BOOST_TEST_MESSAGE("the issue: 13549 wire joints, 47 cusps; 959 C0 knots (934 G1)");
   BOOST_TEST_MESSAGE("castel, healed: " << describe_figures(healed));
   BOOST_TEST_MESSAGE("castel, raw: " << describe_figures(raw));
-  const Figures want_healed{13196, 74, 52, 61, 1931, 1590, 1931, 1861, 1526};
-  const Figures want_raw{11629, 68, 53, 59, 1373, 1302, 1373, 1208, 1181};
+  const Figures want_healed{13196, 74, 51, 60, 1931, 1590, 1931, 1861, 1526};
+  const Figures want_raw{11629, 68, 52, 58, 1373, 1302, 1373, 1208, 1181};
   BOOST_CHECK_MESSAGE(healed == want_healed, "healed: " << describe_figures(healed));
   BOOST_CHECK_MESSAGE(raw == want_raw, "raw: " << describe_figures(raw));
 }

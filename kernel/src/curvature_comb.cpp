@@ -30,7 +30,7 @@ CurvatureComb<D> curvature_comb(const BSpline<D>& curve, int teeth_per_span) {
     for (std::size_t i = 0; i <= n; ++i) {
       const double t = i == n ? b : a + (b - a) * static_cast<double>(i) / static_cast<double>(n);
       const Side side = i == n ? Side::left : Side::right;
-      const FrenetFrame<D> f = frenet_frame<D>(curve.derivatives(t, 3, Extrapolation::error, side));
+      const FrenetFrame<D> f = frenet_frame<D>(curve.derivatives(t, 3, Extrapolation::error, side), b - a);
       CombTooth<D> tooth{t, side, f.point, {}, D == 2 ? f.signed_curvature : f.curvature};
       if (f.normal_defined) tooth.curvature_vector = f.curvature * f.normal;
       if (std::isfinite(tooth.curvature))

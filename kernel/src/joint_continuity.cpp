@@ -75,7 +75,7 @@ std::vector<Vec<D>> reversed_derivatives(std::vector<Vec<D>> d) {
 
 template <int D>
 JointContinuity analyse_joint(const std::vector<Vec<D>>& in, const std::vector<Vec<D>>& out,
-                              const ContinuityTolerances& tol) {
+                              const ContinuityTolerances& tol, double in_scale, double out_scale) {
   check_side(in, "in");
   check_side(out, "out");
   JointContinuity r;
@@ -93,17 +93,26 @@ JointContinuity analyse_joint(const std::vector<Vec<D>>& in, const std::vector<V
   }
   const double s_in = norm(in[1]), s_out = norm(out[1]);
   if (s_in > 0 && s_out > 0) r.speed_ratio = s_out / s_in;
-  const FrenetFrame<D> f_in = frenet_frame(in), f_out = frenet_frame(out);
-  const bool point_in = norm(f_in.tangent) == 0, point_out = norm(f_out.tangent) == 0;
+  const FrenetFrame<D> f_in = frenet_frame(in, in_scale), f_out = frenet_frame(out, out_scale);
+  const bool point_in = f_in.tangent_order == 0, point_out = f_out.tangent_order == 0;
   if (point_in || point_out) {
     r.reason = point_in ? "zero-length curve coming in" : "zero-length curve going out";
     return r;
   }
-  r.angle_deg = angle_deg(f_in.tangent, f_out.tangent);
-  if (!(r.angle_deg <= tol.angle_deg)) {
-    r.reason = r.angle_deg > 90 ? (r.angle_deg >= 180 - tol.angle_deg ? "cusp: the tangent reverses" : "corner")
-                                : "corner: tangents differ";
+  // At regular ends C_k implies G_k: where the relative derivative test says more, the
+  // geometry's order caps it.
+  const bool regular = f_in.regular && f_out.regular;
+  const auto capped = [&] {
+    if (regular) r.C = std::min(r.C, r.G);
     return r;
+  };
+  const Vec<D> tangent_in = f_in.tangent_order % 2 == 0 ? -f_in.tangent : f_in.tangent;
+  r.angle_deg = angle_deg(tangent_in, f_out.tangent);
+  if (!(r.angle_deg <= tol.angle_deg)) {
+    r.reason = r.angle_deg >= 180 - tol.angle_deg ? "cusp: the tangent reverses"
+               : r.angle_deg > 179                ? "near-cusp: the tangent almost reverses"
+                                                  : "corner: tangents differ";
+    return capped();
   }
   r.G = 1;
   r.curvature_measured = true;
@@ -111,9 +120,12 @@ JointContinuity analyse_joint(const std::vector<Vec<D>>& in, const std::vector<V
     r.curvature_in = f_in.curvature;
     r.curvature_out = f_out.curvature;
     r.reason = "first derivative vanishes: the tangent is the first non-zero derivative's; G2 and above not measured";
-    return r;
+    return capped();
   }
-  const CurvatureVector<D> k_in = curvature_vector(in), k_out = curvature_vector(out);
+  CurvatureVector<D> k_in = curvature_vector(in), k_out = curvature_vector(out);
+  const double straight = tol.straight_curvature.value_or(0.0);
+  for (CurvatureVector<D>* k : {&k_in, &k_out})
+    if (norm(k->K) <= straight) k->K = Vec<D>{};
   r.curvature_in = norm(k_in.K);
   r.curvature_out = norm(k_out.K);
   const double kmax = std::max(r.curvature_in, r.curvature_out);
@@ -127,22 +139,22 @@ JointContinuity analyse_joint(const std::vector<Vec<D>>& in, const std::vector<V
     r.reason = (r.curvature_in == 0) != (r.curvature_out == 0) ? "straight on one side, curved on the other"
                : r.curvature_angle_deg > tol.angle_deg    ? "curvature vectors point different ways"
                                                           : "curvature differs";
-    return r;
+    return capped();
   }
   r.G = 2;
   if (!(r.curvature_rate_rel <= tol.curvature)) {
     r.reason = "curvature's rate of change differs";
-    return r;
+    return capped();
   }
   r.G = 3;
-  return r;
+  return capped();
 }
 
 template std::vector<Vec<2>> reversed_derivatives<2>(std::vector<Vec<2>>);
 template std::vector<Vec<3>> reversed_derivatives<3>(std::vector<Vec<3>>);
 template JointContinuity analyse_joint<2>(const std::vector<Vec<2>>&, const std::vector<Vec<2>>&,
-                                          const ContinuityTolerances&);
+                                          const ContinuityTolerances&, double, double);
 template JointContinuity analyse_joint<3>(const std::vector<Vec<3>>&, const std::vector<Vec<3>>&,
-                                          const ContinuityTolerances&);
+                                          const ContinuityTolerances&, double, double);
 
 }  // namespace castel

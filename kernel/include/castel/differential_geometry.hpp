@@ -22,6 +22,9 @@ struct FrenetFrame {
   double torsion = 0;    ///< 3D only; 0 in 2D and where the normal is undefined
   bool regular = true;   ///< C'(t) != 0
   bool normal_defined = true;  ///< curvature finite and > 0
+  /// j: the tangent is d_j's direction (1 where regular, 0 at a point). Coming into t from
+  /// below, the direction of travel is (-1)^(j-1) d_j, since C'(t - e) ~ d_j (-e)^(j-1).
+  int tangent_order = 1;
 };
 
 namespace detail {
@@ -37,17 +40,23 @@ inline double factorial(int n) {
 
 }  // namespace detail
 
-/// The Frenet frame from d[0..k] (k >= 3 preferred). A derivative counts as zero when its
-/// length is at most 1e-14 times the largest derivative's. At a singular point, where
+/// The Frenet frame from d[0..k] (k >= 3 preferred). `parameter_scale` h is the width of
+/// parameter over which the curve is seen (a knot span, the domain): a derivative counts as
+/// zero when |d_j| h^j is at most 1e-14 of the largest |d_i| h^i, lengths against lengths,
+/// so that the verdicts do not change with the parametrisation's speed. At a singular point, where
 /// d1 .. d(j-1) vanish, the tangent is d_j's direction and, with d_k the first derivative
 /// not parallel to d_j, the curvature limit is infinite for k < 2j (a cusp), zero for
 /// k > 2j, and |d_j x d_k| j ((j-1)!)^2 / ((2j-1)! |d_j|^3) for k = 2j (the leading terms
 /// of |C' x C''| / |C'|^3).
 template <int D>
-FrenetFrame<D> frenet_frame(const std::vector<Vec<D>>& d) {
+FrenetFrame<D> frenet_frame(std::vector<Vec<D>> d, double parameter_scale = 1.0) {
   FrenetFrame<D> f;
   f.point = d[0];
   const int kmax = static_cast<int>(d.size()) - 1;
+  // On d_i h^i, the curve in the parameter t / h: the same frame and curvature, and every
+  // derivative a length.
+  double power = 1;
+  for (int i = 1; i <= kmax; ++i) d[static_cast<std::size_t>(i)] = (power *= parameter_scale) * d[static_cast<std::size_t>(i)];
   double scale = 0;
   for (int i = 1; i <= kmax; ++i) scale = std::fmax(scale, norm(d[i]));
   const double zero = 1e-14 * scale;
@@ -56,9 +65,11 @@ FrenetFrame<D> frenet_frame(const std::vector<Vec<D>>& d) {
   if (j > kmax) {  // every derivative vanishes: a point, not a curve
     f.regular = false;
     f.normal_defined = false;
+    f.tangent_order = 0;
     return f;
   }
   f.regular = j == 1;
+  f.tangent_order = j;
   const double dj = norm(d[j]);
   f.tangent = d[j] / dj;
   int k = j + 1;
@@ -90,10 +101,11 @@ FrenetFrame<D> frenet_frame(const std::vector<Vec<D>>& d) {
   return f;
 }
 
-/// The frame at t; at a knot of a B-spline the derivatives are the right-side ones.
+/// The frame at t; at a knot of a B-spline the derivatives are the right-side ones. The
+/// parameter scale is the domain's length.
 template <DifferentiableCurve C>
 auto frenet_frame(const C& c, double t) {
-  return frenet_frame<C::point_type::dimension>(c.derivatives(t, 4, Extrapolation::error));
+  return frenet_frame<C::point_type::dimension>(c.derivatives(t, 4, Extrapolation::error), c.domain().length());
 }
 
 /// |C' x C''| / |C'|^3, with the singular cases of frenet_frame.

@@ -26,7 +26,7 @@ namespace {
 struct AnalyzeOptions {
   std::vector<std::string> files;
   std::string preset = "occt";
-  std::optional<double> tol_pos, tol_angle_deg, tol_curv;
+  std::optional<double> tol_pos, tol_angle_deg, tol_curv, tol_deriv;
   std::string tol_units = "mm";
   std::string format = "text";
   std::string fail_on;  // "", G0..G3
@@ -35,18 +35,20 @@ struct AnalyzeOptions {
   InputOptions input;
 };
 
-// The presets (docs/continuity.md gives the reasoning). occt: LocalAnalysis_CurveContinuity's
-// defaults, 0.001 mm, 0.001 rad, 1%. class-a: 0.001 mm, 0.01 degree, 0.5%.
+// The presets (README's "Continuity analysis" gives the reasoning). occt:
+// LocalAnalysis_CurveContinuity's defaults, 0.001 mm, 0.001 rad, 1%, derivatives to 1e-3.
+// class-a: 0.001 mm, 0.01 degree, 0.5%, derivatives to 1e-4.
 ContinuityTolerances tolerances(const AnalyzeOptions& o) {
   ContinuityTolerances t;
   if (o.preset == "class-a") {
-    t.position = 1e-3;
     t.angle_deg = 0.01;
     t.curvature = 0.005;
+    t.derivative = 1e-4;
   }
   if (o.tol_pos) t.position = *o.tol_pos;
   if (o.tol_angle_deg) t.angle_deg = *o.tol_angle_deg;
   if (o.tol_curv) t.curvature = *o.tol_curv;
+  if (o.tol_deriv) t.derivative = *o.tol_deriv;
   return t;
 }
 
@@ -75,8 +77,9 @@ nlohmann::json as_json(const DocumentContinuity& a, const Place& p) {
                         {"curvature", {number_or_null(j.curvature_measured, j.curvature_in),
                                        number_or_null(j.curvature_measured, j.curvature_out)}},
                         {"curvature_rel", number_or_null(j.curvature_measured, j.curvature_rel)},
-                        {"curvature_angle_deg", j.curvature_angle_deg},
-                        {"curvature_rate_rel", j.curvature_rate_rel},
+                        {"curvature_vector_rel", number_or_null(j.curvature_measured, j.curvature_vector_rel)},
+                        {"curvature_angle_deg", number_or_null(j.curvature_measured, j.curvature_angle_deg)},
+                        {"curvature_rate_rel", number_or_null(j.curvature_measured, j.curvature_rate_rel)},
                         {"C", j.C},
                         {"G", j.G},
                         {"reason", j.reason}};
@@ -94,15 +97,15 @@ std::string place_name(const DocumentContinuity& a, const Place& p, bool with_wi
 }
 
 // The measured columns first, so that they line up whatever the names; the place and the
-// reason last.
-const char* const table_header = "  G    C    gap        angle deg  speed    k in       k out      k rel     place: reason\n";
+// reason last. K rel is |K_out - K_in| / max |K|, the G2 criterion on the curvature vectors.
+const char* const table_header = "  G    C    gap        angle deg  speed    k in       k out      K rel     place: reason\n";
 
 std::string text_line(const DocumentContinuity& a, const Place& p) {
   const JointContinuity& j = p.joint;
   const auto k = [&](double x) { return j.curvature_measured ? fmt::format("{:.4g}", x) : std::string("-"); };
   return fmt::format("  {:<4} {:<4} {:<10.3g} {:<10.4g} {:<8} {:<10} {:<10} {:<9} {}{}{}\n", level(j.G, 'G'),
                      level(j.C, 'C'), j.gap, j.angle_deg, j.speed_ratio ? fmt::format("{:.4g}", *j.speed_ratio) : "-",
-                     k(j.curvature_in), k(j.curvature_out), k(j.curvature_rel), place_name(a, p),
+                     k(j.curvature_in), k(j.curvature_out), k(j.curvature_vector_rel), place_name(a, p),
                      j.reason.empty() ? "" : ": ", j.reason);
 }
 
@@ -162,7 +165,6 @@ nlohmann::json combs_json(const DocumentOf<D>& doc, int teeth_per_span) {
   }
   const double size = poles.empty() ? 0.0 : bounding_box(poles).diagonal();
   const double scale = size > 0 ? comb_scale(combs, 0.1 * size) : 0.0;
-  const auto list = [](const Vec<D>& p) { return std::vector<double>(p.c.begin(), p.c.end()); };
   nlohmann::json out = {{"scale", scale}, {"curves", nlohmann::json::array()}};
   for (const auto& comb : combs) {
     nlohmann::json teeth = nlohmann::json::array();
@@ -170,9 +172,9 @@ nlohmann::json combs_json(const DocumentOf<D>& doc, int teeth_per_span) {
       const auto& tooth = comb.teeth[i];
       teeth.push_back({{"t", tooth.t},
                        {"side", tooth.side == Side::left ? "left" : "right"},
-                       {"point", list(tooth.point)},
+                       {"point", coordinates(tooth.point)},
                        {"curvature", number_or_null(true, tooth.curvature)},
-                       {"tip", list(comb.tip(i, scale))}});
+                       {"tip", coordinates(comb.tip(i, scale))}});
     }
     out["curves"].push_back(std::move(teeth));
   }
@@ -184,8 +186,8 @@ std::string tolerance_line(const ContinuityTolerances& t, const AnalyzeOptions& 
       o.tol_units == "file" || o.tol_units == units
           ? std::string()
           : fmt::format(" ({:.3g} {})", tolerances(o).position, o.tol_units);
-  return fmt::format("  tolerances: position {:.3g} {}{}, angle {:.3g} deg, curvature {:.3g}%\n", t.position, units, given,
-                     t.angle_deg, 100 * t.curvature);
+  return fmt::format("  tolerances: position {:.3g} {}{}, angle {:.3g} deg, curvature {:.3g}%, derivatives {:.3g}\n",
+                     t.position, units, given, t.angle_deg, 100 * t.curvature, t.derivative);
 }
 
 }  // namespace
@@ -209,10 +211,13 @@ Action add_analyze(CLI::App& app) {
   sub->add_option("--tol-angle", o->tol_angle_deg, "angle tolerance in degrees (occt: 0.0573, i.e. 0.001 rad)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--tol-curv", o->tol_curv, "relative curvature tolerance (occt: 0.01)")->check(CLI::PositiveNumber);
+  sub->add_option("--tol-deriv", o->tol_deriv,
+                  "relative tolerance on the derivatives D1..D3 for C1..C3 (occt: 0.001, class-a: 0.0001)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--format", o->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--fail-on", o->fail_on, "exit 1 when any place is below this level: G0, G1, G2 or G3")
       ->check(CLI::IsMember({"G0", "G1", "G2", "G3"}));
-  sub->add_option("--worst", o->worst, "text: list only the N worst places and wires of each file (the counts cover all)");
+  sub->add_option("--worst", o->worst, "text: list only the N worst places and wires of each file (0: the summaries only)");
   sub->add_option("--comb", o->comb,
                   "json: add each curve's curvature comb, N+1 teeth per knot span, at one scale per file")
       ->check(CLI::Range(1, 10000));
@@ -267,14 +272,17 @@ Action add_analyze(CLI::App& app) {
           wire_list.push_back({{"name", wire.name},
                                {"curves", names_of(a, wire.curves)},
                                {"closed", wire.closed},
-                               {"G", worst ? a.places[*worst].joint.G : 3},
-                               {"C", worst ? a.places[*worst].joint.C : 3},
+                               {"G", worst ? nlohmann::json(a.places[*worst].joint.G) : nlohmann::json(nullptr)},
+                               {"C", worst ? nlohmann::json(a.places[*worst].joint.C) : nlohmann::json(nullptr)},
                                {"counts", counts(a, wire.places).as_json()}});
         }
         nlohmann::json file = {{"file", f},
                                {"units", units},
                                {"tolerances",
-                                {{"position", tol.position}, {"angle_deg", tol.angle_deg}, {"curvature", tol.curvature}}},
+                                {{"position", tol.position},
+                                 {"angle_deg", tol.angle_deg},
+                                 {"curvature", tol.curvature},
+                                 {"derivative", tol.derivative}}},
                                {"counts", all.as_json()},
                                {"joints", std::move(joints)},
                                {"wires", std::move(wire_list)},
@@ -294,11 +302,12 @@ Action add_analyze(CLI::App& app) {
         text += tolerance_line(tol, *o, units);
         if (shown > 0) text += table_header;
         for (std::size_t i = 0; i < shown; ++i) text += text_line(a, a.places[order[i]]);
-        if (shown < order.size()) text += fmt::format("  ... and {} better places\n", order.size() - shown);
+        if (shown > 0 && shown < order.size()) text += fmt::format("  ... and {} better places\n", order.size() - shown);
         const std::size_t shown_wires = std::min(wires.size(), o->worst.value_or(wires.size()));
-        if (!wires.empty()) text += fmt::format("  {}, worst first:\n", plural(wires.size(), "wire"));
+        if (shown_wires > 0) text += fmt::format("  {}, worst first:\n", plural(wires.size(), "wire"));
         for (std::size_t i = 0; i < shown_wires; ++i) text += wire_line(a, a.wires[wires[i]]);
-        if (shown_wires < wires.size()) text += fmt::format("  ... and {} better wires\n", wires.size() - shown_wires);
+        if (shown_wires > 0 && shown_wires < wires.size())
+          text += fmt::format("  ... and {} better wires\n", wires.size() - shown_wires);
       }
     }
     if (o->format == "json")

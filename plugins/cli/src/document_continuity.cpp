@@ -1,20 +1,13 @@
 #include "document_continuity.hpp"
 
+#include <algorithm>
+
 #include "castel/canonical_conversion.hpp"
 #include "castel/curve_continuity.hpp"
 #include "castel/error.hpp"
 #include "castel/length_units.hpp"
 
 namespace castel::cli {
-
-namespace {
-
-template <int D>
-std::vector<double> as_list(const Vec<D>& p) {
-  return std::vector<double>(p.c.begin(), p.c.end());
-}
-
-}  // namespace
 
 template <int D>
 DocumentContinuity document_continuity(const DocumentOf<D>& doc, const ContinuityTolerances& tol) {
@@ -28,12 +21,12 @@ DocumentContinuity document_continuity(const DocumentOf<D>& doc, const Continuit
   for (std::size_t i = 0; i < curves.size(); ++i) {
     for (const auto& k : knot_continuity(curves[i], tol)) {
       places_of_curve[i].push_back(out.places.size());
-      out.places.push_back({"knot", 0, {i}, {k.t}, as_list(curves[i].evaluate(k.t)), k.multiplicity, k.joint});
+      out.places.push_back({"knot", 0, {i}, {k.t}, coordinates(curves[i].evaluate(k.t)), k.multiplicity, k.joint});
     }
     if (const auto s = seam_continuity(curves[i], tol)) {
       const Domain d = curves[i].domain();
       places_of_curve[i].push_back(out.places.size());
-      out.places.push_back({"seam", 0, {i}, {d.last, d.first}, as_list(curves[i].evaluate(d.first)), 0, *s});
+      out.places.push_back({"seam", 0, {i}, {d.last, d.first}, coordinates(curves[i].evaluate(d.first)), 0, *s});
     }
   }
   const auto chains = doc.resolve_wires();
@@ -45,16 +38,18 @@ DocumentContinuity document_continuity(const DocumentOf<D>& doc, const Continuit
     const auto end_point = [&](const ChainLink<D>& link, bool at_end) {
       return link.curve->evaluate(end_parameter(link, at_end));
     };
-    const bool closed = idx.size() > 1 && doc.wires[w].closed.value_or(distance(end_point(links.back(), true),
-                                                                                end_point(links.front(), false)) <=
-                                                                       tol.position);
+    const bool closed = doc.wires[w].closed.value_or(
+        distance(end_point(links.back(), true), end_point(links.front(), false)) <= tol.position);
     WireContinuity wire{doc.wires[w].name.empty() ? std::to_string(w) : doc.wires[w].name, idx, closed, {}};
-    const auto joints = chain_continuity(links, closed, tol);
+    // One curve: its seam, when it has one, is the closing place (not measured twice).
+    const bool seam_closes = idx.size() == 1 && std::any_of(places_of_curve[idx[0]].begin(), places_of_curve[idx[0]].end(),
+                                                            [&](std::size_t p) { return out.places[p].kind == "seam"; });
+    const auto joints = chain_continuity(links, closed && !seam_closes, tol);
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const std::size_t a = j, b = (j + 1) % idx.size();
       const double ta = end_parameter(links[a], true), tb = end_parameter(links[b], false);
       wire.places.push_back(out.places.size());
-      out.places.push_back({"joint", w, {idx[a], idx[b]}, {ta, tb}, as_list(links[b].curve->evaluate(tb)), 0, joints[j]});
+      out.places.push_back({"joint", w, {idx[a], idx[b]}, {ta, tb}, coordinates(links[b].curve->evaluate(tb)), 0, joints[j]});
     }
     std::vector<bool> counted(curves.size(), false);  // a curve used twice in the wire counts once
     for (std::size_t i : idx)

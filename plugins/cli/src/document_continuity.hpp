@@ -12,6 +12,12 @@
 
 namespace castel::cli {
 
+/// A point's coordinates as a list (for JSON).
+template <int D>
+std::vector<double> coordinates(const Vec<D>& p) {
+  return std::vector<double>(p.c.begin(), p.c.end());
+}
+
 /// One measured place: a wire joint (two curves), an interior knot or a seam (one).
 struct Place {
   std::string kind;                 // "joint", "knot", "seam"
@@ -36,8 +42,10 @@ struct DocumentContinuity {
   std::vector<WireContinuity> wires;
 };
 
-/// A wire of several curves is closed when the document says so, else when its last end meets
-/// its first start within the position tolerance; a single curve's closure is its seam.
+/// A wire is closed when the document says so, else when its last end meets its first start
+/// within the position tolerance. A wire of one closed curve has the curve's seam as its
+/// closing place; a wire said to be closed whose one curve is not gets a closing joint (its
+/// gap).
 template <int D>
 DocumentContinuity document_continuity(const DocumentOf<D>& doc, const ContinuityTolerances& tolerances);
 
