@@ -827,3 +827,21 @@ BOOST_AUTO_TEST_CASE(tessellate_bad_input_exits_2) {
   BOOST_TEST(help.code == 0);
   BOOST_TEST(help.out.find("castel tessellate data/samples/lecture.json --tol") != std::string::npos);
 }
+
+#if CASTEL_TEST_WITH_OCCT
+// On real files: every curve within the tolerance by its certificate, the faces' loops watertight.
+BOOST_AUTO_TEST_CASE(tessellate_real_files, *boost::unit_test::precondition(castel::test::have_real_files())) {
+  for (const std::string file : {"occt_screw.stp", "key_k1_catia.stp"}) {
+    const Run r = cli("tessellate " + castel::test::real_file(file) + " --tol 1e-3");
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    const auto j = nlohmann::json::parse(r.out);
+    BOOST_TEST(!j["curves"].empty(), file);
+    for (const auto& c : j["curves"]) BOOST_TEST(c["max_deviation"].get<double>() <= 1e-3, file << " " << c["name"]);
+    BOOST_TEST(!j["wires"].empty(), file);
+    for (const auto& w : j["wires"]) {
+      BOOST_TEST(w["watertight"] == true, file << " wire " << w["name"]);
+      if (w["closed"] == true) BOOST_TEST(w["points"].front() == w["points"].back(), file << " wire " << w["name"]);
+    }
+  }
+}
+#endif
