@@ -92,13 +92,15 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
   }
   const Vec<D> c = chord / length;
   std::vector<Vec<D>> across(h.size());
-  double beyond = 0;
+  double beyond = 0, to_segment = 0;  // to_segment: the hull bound, the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     const Vec<D> r = q[i] - A;
     const double s = dot(r, c);
-    beyond = std::max({beyond, -s, s - length});
+    const double out = std::max({0.0, -s, s - length});
+    beyond = std::max(beyond, out);
     across[i] = r - s * c;
     hull = std::max(hull, norm(across[i]));
+    to_segment = std::max(to_segment, std::hypot(norm(across[i]), out));
   }
   double bound = hull;
   if (n >= 1) {
@@ -118,7 +120,7 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
     if (min_quadratic(b0, b1, b2) > 0)
       bound = std::min(bound, max_ratio(alpha, beta - alpha + g_max, -g_max, b0, b1, b2) * (1 + 1e-12));
   }
-  return std::sqrt(bound * bound + beyond * beyond) + rounding;
+  return std::min(std::hypot(bound, beyond), to_segment) + rounding;
 }
 
 template <int D>

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 
+#include "castel/bounding_box.hpp"
 #include "castel/bspline_decomposition.hpp"
 #include "castel/chord_deviation.hpp"
 #include "castel/error.hpp"
@@ -89,7 +90,7 @@ void integrate(const std::vector<Vec<D + 1>>& h, double a, double b, double whol
                std::vector<std::pair<double, double>>& table) {
   const double m = 0.5 * (a + b);
   const double left = gauss5<D>(h, a, m), right = gauss5<D>(h, m, b);
-  if (std::abs(left + right - whole) <= tol || depth >= 24) {
+  if (std::abs(left + right - whole) <= tol || depth >= 12) {
     table.emplace_back(m, table.back().second + left);
     table.emplace_back(b, table.back().second + right);
     return;
@@ -106,7 +107,13 @@ std::vector<std::pair<double, double>> sqrt_curvature_table(const std::vector<Pi
   for (const auto& p : pieces) {
     std::vector<std::pair<double, double>> local{{0.0, 0.0}};
     const double whole = gauss5<D>(p.h, 0, 1);
-    integrate<D>(p.h, 0, 1, whole, std::max(relative * whole, 1e-300), 0, local);
+    // An absolute floor: a straight piece's integrand is rounding noise, which no
+    // subdivision would settle (1e-7 sqrt(size) is below 1e-3 of a segment at any tolerance
+    // the rounding floor allows).
+    std::vector<Vec<D>> poles;
+    for (const auto& h : p.h) poles.push_back(project<D>(h));
+    const double floor = 1e-7 * std::sqrt(bounding_box(poles).diagonal());
+    integrate<D>(p.h, 0, 1, whole, std::max({relative * whole, floor, 1e-300}), 0, local);
     const double base = table.back().second;
     for (std::size_t i = 1; i < local.size(); ++i)
       table.emplace_back(p.first + local[i].first * (p.last - p.first), base + local[i].second);
@@ -250,107 +257,89 @@ struct Tessellator {
     return e;
   }
 
-  // n + 1 parameters over [ta, tb] at equal steps of the sqrt(k) integral (equal steps of t
-  // where the run is straight).
-  std::vector<double> initial(double ta, double tb, std::size_t n) const {
-    const double sa = table_value(table, ta), sb = table_value(table, tb);
-    std::vector<double> t(n + 1);
-    for (std::size_t i = 0; i <= n; ++i) {
-      const double f = static_cast<double>(i) / static_cast<double>(n);
-      t[i] = sb > sa ? table_parameter(table, sa + f * (sb - sa)) : ta + f * (tb - ta);
-    }
-    t.front() = ta, t.back() = tb;
-    return strictly_increasing(std::move(t), ta, tb);
-  }
-
-  static std::vector<double> strictly_increasing(std::vector<double> t, double ta, double tb) {
-    // Placement by interpolation can repeat a parameter where the integral is flat: spread.
-    for (std::size_t i = 1; i + 1 < t.size(); ++i)
-      if (!(t[i] > t[i - 1]) || !(t[i] < tb)) {
-        for (std::size_t j = 0; j < t.size(); ++j)
-          t[j] = ta + (tb - ta) * static_cast<double>(j) / static_cast<double>(t.size() - 1);
-        break;
-      }
-    return t;
-  }
-
-  // n + 1 parameters at equal steps of z = the running sum of sqrt(e_i), linear within each
-  // segment: the equidistribution of e ~ c dt^2 (each new chord's bound near (Z / n)^2).
-  static std::vector<double> redistribute(const std::vector<double>& t, const std::vector<double>& e, std::size_t n) {
-    std::vector<double> z(t.size(), 0.0);
-    for (std::size_t i = 0; i + 1 < t.size(); ++i) z[i + 1] = z[i] + std::sqrt(std::max(e[i], 0.0));
-    const double ta = t.front(), tb = t.back();
-    if (!(z.back() > 0)) {
-      std::vector<double> u(n + 1);
-      for (std::size_t i = 0; i <= n; ++i) u[i] = ta + (tb - ta) * static_cast<double>(i) / static_cast<double>(n);
-      return u;
-    }
-    std::vector<double> out(n + 1);
-    std::size_t j = 0;
-    for (std::size_t i = 0; i <= n; ++i) {
-      const double target = z.back() * static_cast<double>(i) / static_cast<double>(n);
-      while (j + 2 < z.size() && z[j + 1] < target) ++j;
-      const double dz = z[j + 1] - z[j];
-      out[i] = dz > 0 ? t[j] + (t[j + 1] - t[j]) * std::clamp((target - z[j]) / dz, 0.0, 1.0) : t[j];
-    }
-    out.front() = ta, out.back() = tb;
-    return strictly_increasing(std::move(out), ta, tb);
-  }
-
   struct Run {
     std::vector<double> t, e;
   };
 
-  std::vector<double> bounds(const std::vector<double>& t) const {
-    std::vector<double> e(t.size() - 1);
-    Vec<D> a = point(t[0]);
-    for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-      const Vec<D> b = point(t[i + 1], true);
-      e[i] = bound(t[i], t[i + 1], a, b);
-      a = b;
-    }
-    return e;
-  }
-
-  // The fewest chords over [ta, tb] whose bounds are all within the tolerance: start from N*
-  // (its ceiling), equidistribute on the bounds, raise the count to what they predict
-  // (ceil(Z / sqrt(tol))) until every bound holds, then try one chord fewer.
-  Run run(double ta, double tb, std::size_t minimum) const {
-    const double tol = options.tolerance;
-    const double sa = table_value(table, ta), sb = table_value(table, tb);
-    std::size_t n = std::max<std::size_t>(
-        minimum, static_cast<std::size_t>(std::ceil((sb - sa) / std::sqrt(8 * tol) * (1 - 1e-12))));
-    n = std::max<std::size_t>(n, 1);
-    std::vector<double> t = initial(ta, tb, n);
-    std::vector<double> e = bounds(t);
-    int stalled = 0;
-    for (;;) {
-      if (*std::max_element(e.begin(), e.end()) <= tol) break;
-      double z = 0;
-      for (double x : e) z += std::sqrt(x);
-      const auto predicted = static_cast<std::size_t>(std::ceil(z / std::sqrt(tol)));
-      if (predicted > n || ++stalled > 8) {
-        n = std::max(predicted, n + 1);
-        stalled = 0;
-      }
-      if (n + 1 > options.max_points) return {t, e};  // the caller reports the count
-      t = redistribute(t, e, n);
-      e = bounds(t);
-    }
-    // One chord fewer, equidistributed, where the bounds leave room for it.
-    if (n > minimum) {
-      double z = 0;
-      for (double x : e) z += std::sqrt(x);
-      if (z / static_cast<double>(n - 1) <= std::sqrt(tol)) {
-        std::vector<double> t2 = redistribute(t, e, n - 1), e2 = bounds(t2);
-        for (int k = 0; k < 4 && *std::max_element(e2.begin(), e2.end()) > tol; ++k) {
-          t2 = redistribute(t2, e2, n - 1);
-          e2 = bounds(t2);
+  // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
+  // each vertex the farthest next one whose chord's bound holds (within 1.5% of the
+  // tolerance, or to the run's end), which for bounds that grow with the chord is the least
+  // count (the interval-covering argument). The search runs in the coordinate x = S, the
+  // sqrt(k) integral, where sqrt(bound) grows about linearly with the step (a parabola's
+  // sagitta is dS^2 / 8, inflections included), or in t where the run is straight: the
+  // first guess is the previous step, then the linear model's root, then regula falsi
+  // (Illinois) on the bracket.
+  Run run(double ta, double tb) const {
+    const double tol = options.tolerance, target = std::sqrt(tol);
+    const bool in_s = table_value(table, tb) - table_value(table, ta) > 0;
+    const auto coordinate = [&](double t) { return in_s ? table_value(table, t) : t; };
+    const auto parameter = [&](double x) { return in_s ? table_parameter(table, x) : x; };
+    const double x_end = coordinate(tb);
+    Run out{{ta}, {}};
+    double a = ta;
+    Vec<D> A = point(ta);
+    double step = in_s ? std::sqrt(8 * tol) : tb - ta;
+    while (a < tb) {
+      if (out.t.size() > options.max_points) return out;  // the caller reports the count
+      const double xa = coordinate(a);
+      double lo = xa, g_lo = -target, hi = 0, g_hi = 0;  // g = sqrt(bound) - sqrt(tol)
+      bool bracketed = false, reached_end = false;
+      double e_lo = 0, b_lo = a;
+      Vec<D> B_lo = A;
+      double x = std::min(xa + step, x_end);
+      int side = 0;  // Illinois: which end of the bracket was kept last
+      for (int k = 0; k < 60; ++k) {
+        double b = x >= x_end ? tb : parameter(x);
+        if (!(b > a)) b = std::nextafter(a, tb);
+        const Vec<D> B = point(b, true);
+        const double e = bound(a, b, A, B), g = std::sqrt(e) - target;
+        if (e <= tol) {
+          lo = x, g_lo = g, e_lo = e, b_lo = b, B_lo = B;
+          if (b == tb) {
+            reached_end = true;
+            break;
+          }
+          if (e >= 0.985 * tol) break;
+          if (side == -1) g_hi *= 0.5;
+          side = -1;
+        } else {
+          hi = x, g_hi = g, bracketed = true;
+          if (side == 1) g_lo *= 0.5;
+          side = 1;
         }
-        if (*std::max_element(e2.begin(), e2.end()) <= tol) return {t2, e2};
+        if (bracketed && !(hi - lo > 1e-12 * (std::abs(hi) + std::abs(lo)))) break;
+        if (!bracketed) {
+          // The linear model sqrt(e) ~ c (x - xa) from this sample, or twice the step where
+          // the bound is still 0.
+          const double d = lo - xa;
+          x = g_lo + target > 0 ? xa + d * target / (g_lo + target) : xa + 2 * d;
+          x = std::min(std::max(x, lo + 0.1 * d), x_end);
+        } else {
+          x = lo - g_lo * (hi - lo) / (g_hi - g_lo);
+          if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+        }
       }
+      if (!(b_lo > a)) {
+        // No feasible step was found (only below the rounding floor, which tessellate
+        // refuses): halve towards a until one is.
+        double b = tb;
+        Vec<D> B = point(b, true);
+        double e = bound(a, b, A, B);
+        while (e > tol && b > a) {
+          b = a + 0.5 * (b - a);
+          B = point(b, true);
+          e = bound(a, b, A, B);
+        }
+        b_lo = b, B_lo = B, e_lo = e, lo = coordinate(b);
+      }
+      out.t.push_back(b_lo);
+      out.e.push_back(e_lo);
+      step = std::max(lo - xa, 0.0);
+      if (!(step > 0)) step = in_s ? std::sqrt(8 * tol) : tb - ta;
+      a = b_lo, A = B_lo;
+      (void)reached_end;
     }
-    return {t, e};
+    return out;
   }
 };
 
@@ -392,7 +381,7 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   if (options.tolerance <= floor)
     throw Error("tolerance = " + fmt_number(options.tolerance) + " is below what doubles resolve at these coordinates (" +
                 fmt_number(floor) + ")");
-  tess.table = sqrt_curvature_table(tess.pieces, 1e-4);
+  tess.table = sqrt_curvature_table(tess.pieces, 1e-7);
   Tessellation<D> out;
   out.optimal_segments = tess.table.back().second / std::sqrt(8 * options.tolerance);
   const Domain dom = curve.domain();
@@ -405,9 +394,6 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   forced.push_back(dom.last);
   std::sort(forced.begin(), forced.end());
   forced.erase(std::unique(forced.begin(), forced.end()), forced.end());
-  // A closed run needs two chords (one chord would join a point to itself).
-  const bool closed = forced.size() == 2 && distance(tess.point(dom.first), tess.point(dom.last, true)) <=
-                                                options.tolerance;
   const auto needed = static_cast<double>(forced.size() - 1) + out.optimal_segments;
   if (needed + 1 > static_cast<double>(options.max_points))
     throw Error("tolerance = " + fmt_number(options.tolerance) + " needs about " +
@@ -415,7 +401,7 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   std::vector<double> params{dom.first};
   std::vector<double> bounds;
   for (std::size_t r = 0; r + 1 < forced.size(); ++r) {
-    auto [t, e] = tess.run(forced[r], forced[r + 1], closed ? 2 : 1);
+    auto [t, e] = tess.run(forced[r], forced[r + 1]);
     if (params.size() + t.size() - 1 > options.max_points) {
       throw Error("tolerance = " + fmt_number(options.tolerance) + " needs more than max_points = " +
                   std::to_string(options.max_points) + " points");

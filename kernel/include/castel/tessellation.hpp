@@ -24,6 +24,9 @@
 namespace castel {
 
 struct TessellationOptions {
+  TessellationOptions() = default;
+  TessellationOptions(double chord_tolerance) : tolerance(chord_tolerance) {}  // NOLINT: tessellate(c, 1e-3)
+
   double tolerance = 0;                  ///< largest distance from the curve to its chord, model units, > 0
   std::optional<double> max_angle_deg;   ///< largest angle between consecutive chords (not across forced vertices)
   std::optional<double> max_length;      ///< largest chord length

@@ -1,0 +1,122 @@
+#define BOOST_TEST_MODULE chord_deviation
+#include <boost/test/unit_test.hpp>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "castel/bspline_decomposition.hpp"
+#include "castel/chord_deviation.hpp"
+#include "castel/nurbs_conics.hpp"
+#include "support_bspline.hpp"
+
+using namespace castel;
+
+namespace {
+
+// The distance from p to the segment [a, b].
+template <int D>
+double to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
+  const Vec<D> ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + s * ab);
+}
+
+// The largest distance from the curve over [u0, u1] to [A, B], independently of the bound:
+// 400 samples, then golden-section search around the best one.
+template <int D>
+double true_deviation(const Bezier<D>& c, double u0, double u1, const Vec<D>& A, const Vec<D>& B) {
+  const int n = 400;
+  const auto f = [&](double u) { return to_segment(c.evaluate(u), A, B); };
+  int best = 0;
+  double worst = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double d = f(u0 + (u1 - u0) * i / n);
+    if (d > worst) worst = d, best = i;
+  }
+  double a = u0 + (u1 - u0) * std::max(best - 1, 0) / n, b = u0 + (u1 - u0) * std::min(best + 1, n) / n;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int k = 0; k < 60; ++k) {
+    const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+    (f(x1) > f(x2) ? b : a) = f(x1) > f(x2) ? x2 : x1;
+  }
+  return std::max(worst, f(0.5 * (a + b)));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(exact_for_a_parabola_and_a_circular_arc) {
+  // y = 2 * 2u(1 - u) over the chord (0,0) (2,0): the sagitta 1 at u = 1/2.
+  const Bezier<2> parabola({Vec2{{0, 0}}, Vec2{{1, 2}}, Vec2{{2, 0}}});
+  // (Exact up to the bound's rounding allowance, 1e-12 relative.)
+  BOOST_TEST(chord_deviation_bound(parabola, 0, 1, Vec2{{0, 0}}, Vec2{{2, 0}}) == 1.0,
+             boost::test_tools::tolerance(2e-12));
+  // The same over [0, 1/4]: a parabola's piece is a parabola, its sagitta (1/16 of the
+  // height over a quarter of the chord, |C''| h^2 / 8 = 8 (1/4)^2 / 8 = 1/16).
+  BOOST_TEST(chord_deviation_bound(parabola, 0, 0.25, parabola.evaluate(0), parabola.evaluate(0.25)) ==
+             (1.0 / 16) * std::cos(std::atan(1.5)), boost::test_tools::tolerance(2e-12));
+  // A circular arc of 90 degrees, radius 3 (a rational quadratic): the sagitta 3 (1 - cos 45°).
+  const auto arc = decompose_to_bezier(nurbs_arc(Vec2{{1, 1}}, 3.0, 0.2, std::numbers::pi / 2));
+  BOOST_TEST_REQUIRE(arc.size() == 1u);
+  const Bezier<2>& a = arc[0].curve;
+  BOOST_TEST(chord_deviation_bound(a, 0, 1, a.evaluate(0), a.evaluate(1)) == 3 * (1 - std::cos(std::numbers::pi / 4)),
+             boost::test_tools::tolerance(2e-12));
+  // Any sub-arc: its own sagitta r (1 - cos(half its angle)).
+  const Vec2 p0 = a.evaluate(0.3), p1 = a.evaluate(0.7);
+  const double half = std::asin(distance(p0, p1) / 6);
+  BOOST_TEST(chord_deviation_bound(a, 0.3, 0.7, p0, p1) == 3 * (1 - std::cos(half)), boost::test_tools::tolerance(2e-12));
+}
+
+BOOST_AUTO_TEST_CASE(beyond_the_chord_and_a_chord_of_no_length) {
+  // On the line y = 0 but overshooting the chord (0,0) (1,0) to x = 1.8 (at u = 0.6): the
+  // bound holds the overshoot, as the hull says: at least 0.8, at most max s_i - 1 = 2.
+  const Bezier<2> folding({Vec2{{0, 0}}, Vec2{{3, 0}}, Vec2{{1, 0}}});
+  const double b = chord_deviation_bound(folding, 0, 1, Vec2{{0, 0}}, Vec2{{1, 0}});
+  BOOST_TEST(b >= 0.8);
+  BOOST_TEST(b <= 2.0 + 1e-13);
+  // A loop back to its start: the chord is a point, the bound the farthest pole from it.
+  const Bezier<2> loop({Vec2{{0, 0}}, Vec2{{2, 2}}, Vec2{{-2, 2}}, Vec2{{0, 0}}});
+  const double l = chord_deviation_bound(loop, 0, 1, Vec2{{0, 0}}, Vec2{{0, 0}});
+  BOOST_TEST(l >= true_deviation(loop, 0, 1, Vec2{{0, 0}}, Vec2{{0, 0}}));
+  BOOST_TEST(l <= std::sqrt(8.0) + 1e-13);
+}
+
+// On random curves, degrees 1 to 12, rational or not, 2D and 3D, over random parameter
+// ranges: the bound is never below the true deviation, never above the control points'
+// hull bound, and on short ranges within a few percent of the truth.
+BOOST_AUTO_TEST_CASE(never_below_the_truth_and_close_to_it_on_short_ranges) {
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> short_ratios;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int p = 1 + trial % 12;
+    const bool rational = trial % 3 == 0;
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
+    const Bezier<3> c(poles, rational ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const double u0 = unit(rng), w = trial % 2 == 0 ? 0.01 * unit(rng) + 1e-3 : unit(rng) * (1 - u0);
+    const double u1 = std::min(1.0, u0 + w);
+    if (!(u1 > u0)) continue;
+    const Vec3 A = c.evaluate(u0), B = c.evaluate(u1);
+    const double bound = chord_deviation_bound(c, u0, u1, A, B);
+    const double truth = true_deviation(c, u0, u1, A, B);
+    double size = 0;
+    for (const auto& q : poles) size = std::max(size, distance(q, poles[0]));
+    BOOST_TEST(bound >= truth * (1 - 1e-9) - 1e-15 * size, "trial " << trial);
+    // The hull: the farthest control point of the piece from the chord.
+    const auto h = c.homogeneous();
+    const auto part = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1);
+    double hull = 0;
+    for (const auto& q : part) hull = std::max(hull, to_segment(Vec3{{q[0] / q[3], q[1] / q[3], q[2] / q[3]}}, A, B));
+    BOOST_TEST(bound <= hull * (1 + 1e-9) + 1e-13 * size, "trial " << trial);
+    if (trial % 2 == 0 && p >= 2 && truth > 1e-9 * size) short_ratios.push_back(bound / truth);
+  }
+  std::sort(short_ratios.begin(), short_ratios.end());
+  BOOST_TEST_REQUIRE(short_ratios.size() > 200u);
+  const double median = short_ratios[short_ratios.size() / 2], p90 = short_ratios[short_ratios.size() * 9 / 10];
+  BOOST_TEST_MESSAGE("bound / truth on short ranges: median " << median << ", p90 " << p90 << ", worst "
+                                                              << short_ratios.back());
+  BOOST_TEST(median <= 1.02);
+  BOOST_TEST(p90 <= 1.1);
+}
