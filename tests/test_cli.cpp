@@ -831,7 +831,7 @@ BOOST_AUTO_TEST_CASE(tessellate_bad_input_exits_2) {
 #if CASTEL_TEST_WITH_OCCT
 // On real files: every curve within the tolerance by its certificate, the faces' loops watertight.
 BOOST_AUTO_TEST_CASE(tessellate_real_files, *boost::unit_test::precondition(castel::test::have_real_files())) {
-  for (const std::string file : {"occt_screw.stp", "key_k1_catia.stp"}) {
+  for (const std::string file : {"occt_screw.stp", "key_k1_catia.stp", "occt_hammer.igs"}) {
     const Run r = cli("tessellate " + castel::test::real_file(file) + " --tol 1e-3");
     BOOST_TEST_REQUIRE(r.code == 0, r.err);
     const auto j = nlohmann::json::parse(r.out);
