@@ -54,7 +54,14 @@ double min_quadratic(double b0, double b1, double b2) {
 
 template <int D>
 std::vector<Vec<D + 1>> restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1) {
-  std::vector<Vec<D + 1>> q(h.begin(), h.end());
+  std::vector<Vec<D + 1>> q;
+  restrict_homogeneous<D>(h, u0, u1, q);
+  return q;
+}
+
+template <int D>
+void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::vector<Vec<D + 1>>& q) {
+  q.assign(h.begin(), h.end());
   const std::size_t n = q.size() - 1;
   // Left part of the split at u1: q[i] becomes the first point of the i-th level.
   if (u1 < 1) {
@@ -67,18 +74,22 @@ std::vector<Vec<D + 1>> restrict_homogeneous(std::span<const Vec<D + 1>> h, doub
     for (std::size_t r = 1; r <= n; ++r)
       for (std::size_t i = 0; i + r <= n; ++i) q[i] = (1 - v) * q[i] + v * q[i + 1];
   }
-  return q;
 }
 
 template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
   const std::size_t n = h.size() - 1;
-  std::vector<Vec<D>> q(h.size());
-  std::vector<double> w(h.size());
+  // Scratch kept between calls: a tessellation asks for thousands of bounds.
+  thread_local std::vector<Vec<D>> q, across;
+  thread_local std::vector<double> w;
+  q.resize(h.size());
+  across.resize(h.size());
+  w.resize(h.size());
   double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];
-    for (int k = 0; k < D; ++k) q[i][static_cast<std::size_t>(k)] = h[i][static_cast<std::size_t>(k)] / w[i];
+    const double inverse = 1 / w[i];
+    for (int k = 0; k < D; ++k) q[i][static_cast<std::size_t>(k)] = h[i][static_cast<std::size_t>(k)] * inverse;
     coordinate = std::max(coordinate, largest_coordinate(q[i]));
   }
   const double rounding = 8.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * coordinate;
@@ -91,36 +102,39 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
     return hull + length + rounding;
   }
   const Vec<D> c = chord / length;
-  std::vector<Vec<D>> across(h.size());
-  double beyond = 0, to_segment = 0;  // to_segment: the hull bound, the farthest pole from [A, B]
+  // Squares until the end: one square root each, not one per pole.
+  double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the hull bound, the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     const Vec<D> r = q[i] - A;
     const double s = dot(r, c);
     const double out = std::max({0.0, -s, s - length});
     beyond = std::max(beyond, out);
     across[i] = r - s * c;
-    hull = std::max(hull, norm(across[i]));
-    to_segment = std::max(to_segment, std::hypot(norm(across[i]), out));
+    const double a2 = dot(across[i], across[i]);
+    hull2 = std::max(hull2, a2);
+    to_segment2 = std::max(to_segment2, a2 + out * out);
   }
-  double bound = hull;
+  double bound = std::sqrt(hull2);
   if (n >= 1) {
     // N = sum w_i W_i B_i split as (1 - u) N_0 + u N_n + u (1 - u) G(u), likewise w with H.
     const double dn = static_cast<double>(n);
     const Vec<D> n0 = w[0] * across[0], nn = w[n] * across[n];
-    double g_max = 0, h_min = std::numeric_limits<double>::infinity();
+    double g2_max = 0, h_min = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j + 2 <= n; ++j) {
       const double f = static_cast<double>(j + 1) / dn;
       const double lift = dn * (dn - 1) / (static_cast<double>(j + 1) * static_cast<double>(n - 1 - j));
-      g_max = std::max(g_max, norm(w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn)) * lift);
+      const Vec<D> g = w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn);
+      g2_max = std::max(g2_max, dot(g, g) * lift * lift);
       h_min = std::min(h_min, (w[j + 1] - ((1 - f) * w[0] + f * w[n])) * lift);
     }
+    const double g_max = std::sqrt(g2_max);
     if (n < 2) h_min = 0;
     const double alpha = norm(n0), beta = norm(nn);
     const double b0 = w[0], b1 = w[n] - w[0] + h_min, b2 = -h_min;
     if (min_quadratic(b0, b1, b2) > 0)
       bound = std::min(bound, max_ratio(alpha, beta - alpha + g_max, -g_max, b0, b1, b2) * (1 + 1e-12));
   }
-  return std::min(std::hypot(bound, beyond), to_segment) + rounding;
+  return std::sqrt(std::min(bound * bound + beyond * beyond, to_segment2)) + rounding;
 }
 
 template <int D>
@@ -131,6 +145,8 @@ double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const
 }
 
 template std::vector<Vec<3>> restrict_homogeneous<2>(std::span<const Vec<3>>, double, double);
+template void restrict_homogeneous<2>(std::span<const Vec<3>>, double, double, std::vector<Vec<3>>&);
+template void restrict_homogeneous<3>(std::span<const Vec<4>>, double, double, std::vector<Vec<4>>&);
 template std::vector<Vec<4>> restrict_homogeneous<3>(std::span<const Vec<4>>, double, double);
 template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&);
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);

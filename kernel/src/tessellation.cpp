@@ -121,27 +121,6 @@ std::vector<std::pair<double, double>> sqrt_curvature_table(const std::vector<Pi
   return table;
 }
 
-// S(t) and its inverse on the table, linearly between breakpoints.
-double table_value(const std::vector<std::pair<double, double>>& table, double t) {
-  const auto it = std::lower_bound(table.begin(), table.end(), t,
-                                   [](const auto& e, double x) { return e.first < x; });
-  if (it == table.begin()) return table.front().second;
-  if (it == table.end()) return table.back().second;
-  const auto& [t1, s1] = *it;
-  const auto& [t0, s0] = *(it - 1);
-  return t1 > t0 ? s0 + (s1 - s0) * (t - t0) / (t1 - t0) : s1;
-}
-
-double table_parameter(const std::vector<std::pair<double, double>>& table, double s) {
-  const auto it = std::lower_bound(table.begin(), table.end(), s,
-                                   [](const auto& e, double x) { return e.second < x; });
-  if (it == table.begin()) return table.front().first;
-  if (it == table.end()) return table.back().first;
-  const auto& [t1, s1] = *it;
-  const auto& [t0, s0] = *(it - 1);
-  return s1 > s0 ? t0 + (t1 - t0) * (s - s0) / (s1 - s0) : t0;
-}
-
 template <int D>
 std::vector<Piece<D>> pieces_of(const BSpline<D>& curve) {
   std::vector<Piece<D>> out;
@@ -231,7 +210,6 @@ struct Tessellator {
   const BSpline<D>& curve;
   const TessellationOptions& options;
   std::vector<Piece<D>> pieces;
-  std::vector<std::pair<double, double>> table;
 
   std::size_t piece_index(double t) const {
     const auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
@@ -239,105 +217,144 @@ struct Tessellator {
     return std::min(static_cast<std::size_t>(it - pieces.begin()), pieces.size() - 1);
   }
 
-  // The kernel's correctly rounded point at t; one-sided from the left at a chord's end.
-  Vec<D> point(double t, bool left = false) const {
-    return curve.evaluate(t, Extrapolation::error, left ? Side::left : Side::right);
+  // The kernel's correctly rounded point at t (one-sided from the left at the domain's end).
+  Vec<D> point(double t) const {
+    return curve.evaluate(t, Extrapolation::error, t >= curve.domain().last ? Side::left : Side::right);
   }
 
-  // The certified bound on [a, b] against the chord A B, over every piece it crosses.
-  double bound(double a, double b, const Vec<D>& A, const Vec<D>& B) const {
-    double e = 0;
-    for (std::size_t k = piece_index(a); k < pieces.size() && pieces[k].first < b; ++k) {
-      const Piece<D>& p = pieces[k];
-      const double u0 = p.local(std::max(a, p.first)), u1 = p.local(std::min(b, p.last));
-      if (!(u1 > u0)) continue;
-      const auto part = restrict_homogeneous<D>(std::span<const Vec<D + 1>>(p.h), u0, u1);
-      e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(part), A, B));
+  // A chord's start: its parameter, its point, and its piece from there to the piece's end
+  // (restricted once, reused by every trial end).
+  struct From {
+    double a;
+    Vec<D> A;
+    std::size_t k;
+    std::vector<Vec<D + 1>> right;
+  };
+
+  From from(double a, const Vec<D>& A) const {
+    const std::size_t k = piece_index(a);
+    const Piece<D>& p = pieces[k];
+    return {a, A, k, restrict_homogeneous<D>(std::span<const Vec<D + 1>>(p.h), p.local(a), 1.0)};
+  }
+
+  // The curve over [a, b] as Bézier parts, one per piece it crosses (de Casteljau once per
+  // part), and their certified bound against the chord from A to B: B is given, or else the
+  // last part's end (plain de Casteljau, for trials).
+  struct Trial {
+    std::vector<std::vector<Vec<D + 1>>> parts;  // parts[0 .. count): storage reused
+    std::size_t count = 0;
+    Vec<D> B;
+    std::vector<Vec<D + 1>>& next() {
+      if (count == parts.size()) parts.emplace_back();
+      return parts[count++];
     }
+  };
+
+  void cut(const From& f, double b, Trial& out) const {
+    out.count = 0;
+    const Piece<D>& first = pieces[f.k];
+    const double ua = first.local(f.a);
+    if (b <= first.last || f.k + 1 == pieces.size()) {
+      const double v = ua < 1 ? (first.local(b) - ua) / (1 - ua) : 1.0;
+      restrict_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), 0.0, v, out.next());
+    } else {
+      out.next() = f.right;
+      std::size_t k = f.k + 1;
+      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) out.next() = pieces[k].h;
+      restrict_homogeneous<D>(std::span<const Vec<D + 1>>(pieces[k].h), 0.0, pieces[k].local(b), out.next());
+    }
+    out.B = project<D>(out.parts[out.count - 1].back());
+  }
+
+  double certify(const From& f, const Trial& t, const Vec<D>& B) const {
+    double e = 0;
+    for (std::size_t i = 0; i < t.count; ++i)
+      e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(t.parts[i]), f.A, B));
     return e;
   }
 
+  // The certified bound of the chord from (a, A) to (b, B).
+  double bound(double a, const Vec<D>& A, double b, const Vec<D>& B) const {
+    const From f = from(a, A);
+    Trial t;
+    cut(f, b, t);
+    return certify(f, t, B);
+  }
+
   struct Run {
-    std::vector<double> t, e;
+    std::vector<double> t, e;  // the vertices' parameters, the chords' bounds
+    std::vector<Vec<D>> p;     // the vertices
   };
 
   // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
   // each vertex the farthest next one whose chord's bound holds (within 1.5% of the
   // tolerance, or to the run's end), which for bounds that grow with the chord is the least
-  // count (the interval-covering argument). The search runs in the coordinate x = S, the
-  // sqrt(k) integral, where sqrt(bound) grows about linearly with the step (a parabola's
-  // sagitta is dS^2 / 8, inflections included), or in t where the run is straight: the
-  // first guess is the previous step, then the linear model's root, then regula falsi
-  // (Illinois) on the bracket.
-  Run run(double ta, double tb) const {
+  // count (the interval-covering argument). The trial ends come from sqrt(bound) growing
+  // about linearly with the step (a chord's sagitta is k ds^2 / 8): the previous step first,
+  // then that model's root, then regula falsi (Illinois) on the bracket. Trials use the
+  // parts' own ends; an accepted chord is certified again against the kernel's points.
+  Run run(double ta, const Vec<D>& A, double tb, double first_step) const {
     const double tol = options.tolerance, target = std::sqrt(tol);
-    const bool in_s = table_value(table, tb) - table_value(table, ta) > 0;
-    const auto coordinate = [&](double t) { return in_s ? table_value(table, t) : t; };
-    const auto parameter = [&](double x) { return in_s ? table_parameter(table, x) : x; };
-    const double x_end = coordinate(tb);
-    Run out{{ta}, {}};
-    double a = ta;
-    Vec<D> A = point(ta);
-    double step = in_s ? std::sqrt(8 * tol) : tb - ta;
-    while (a < tb) {
+    Run out{{ta}, {}, {A}};
+    From f = from(ta, A);
+    double step = first_step;
+    Trial trial;
+    while (f.a < tb) {
       if (out.t.size() > options.max_points) return out;  // the caller reports the count
-      const double xa = coordinate(a);
-      double lo = xa, g_lo = -target, hi = 0, g_hi = 0;  // g = sqrt(bound) - sqrt(tol)
-      bool bracketed = false, reached_end = false;
-      double e_lo = 0, b_lo = a;
-      Vec<D> B_lo = A;
-      double x = std::min(xa + step, x_end);
-      int side = 0;  // Illinois: which end of the bracket was kept last
+      const double a = f.a;
+      double lo = a, g_lo = -target, hi = tb, g_hi = 0;  // g = sqrt(bound) - sqrt(tol)
+      bool bracketed = false;
+      double e_lo = 0;
+      Vec<D> B_lo;
+      double x = std::min(a + step, tb);
+      int kept = 0;  // Illinois: which end of the bracket stayed last (-1 lo, 1 hi)
       for (int k = 0; k < 60; ++k) {
-        double b = x >= x_end ? tb : parameter(x);
-        if (!(b > a)) b = std::nextafter(a, tb);
-        const Vec<D> B = point(b, true);
-        const double e = bound(a, b, A, B), g = std::sqrt(e) - target;
+        if (!(x > a)) x = std::nextafter(a, tb);
+        cut(f, x, trial);
+        const double e = certify(f, trial, trial.B);
+        const double g = std::sqrt(e) - target;
         if (e <= tol) {
-          lo = x, g_lo = g, e_lo = e, b_lo = b, B_lo = B;
-          if (b == tb) {
-            reached_end = true;
-            break;
-          }
-          if (e >= 0.985 * tol) break;
-          if (side == -1) g_hi *= 0.5;
-          side = -1;
+          lo = x, g_lo = g, e_lo = e;
+          if (x == tb || e >= 0.985 * tol) break;
+          if (kept == -1) g_hi *= 0.5;
+          kept = -1;
         } else {
           hi = x, g_hi = g, bracketed = true;
-          if (side == 1) g_lo *= 0.5;
-          side = 1;
+          if (kept == 1) g_lo *= 0.5;
+          kept = 1;
         }
         if (bracketed && !(hi - lo > 1e-12 * (std::abs(hi) + std::abs(lo)))) break;
         if (!bracketed) {
-          // The linear model sqrt(e) ~ c (x - xa) from this sample, or twice the step where
-          // the bound is still 0.
-          const double d = lo - xa;
-          x = g_lo + target > 0 ? xa + d * target / (g_lo + target) : xa + 2 * d;
-          x = std::min(std::max(x, lo + 0.1 * d), x_end);
+          // sqrt(e) ~ c (x - a) from the last acceptable trial, or twice as far where the
+          // bound is still about 0.
+          const double d = lo - a;
+          x = g_lo + target > 1e-3 * target ? a + d * target / (g_lo + target) : a + 2 * d;
+          x = std::min(std::max(x, lo + 0.1 * d), tb);
+        } else if (lo == a) {
+          x = a + 0.5 * (hi - a) * std::min(1.0, target / (g_hi + target));  // nothing acceptable yet
         } else {
           x = lo - g_lo * (hi - lo) / (g_hi - g_lo);
           if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
         }
       }
-      if (!(b_lo > a)) {
-        // No feasible step was found (only below the rounding floor, which tessellate
-        // refuses): halve towards a until one is.
-        double b = tb;
-        Vec<D> B = point(b, true);
-        double e = bound(a, b, A, B);
-        while (e > tol && b > a) {
-          b = a + 0.5 * (b - a);
-          B = point(b, true);
-          e = bound(a, b, A, B);
-        }
-        b_lo = b, B_lo = B, e_lo = e, lo = coordinate(b);
+      // The chord certified again against the kernel's point at its end (the trials used the
+      // parts' own ends, equal to rounding); if that tips it over, halve towards a until a
+      // chord holds (and below the rounding floor, which tessellate refuses, nothing would).
+      if (lo > a) {
+        B_lo = point(lo);
+        cut(f, lo, trial);
+        e_lo = certify(f, trial, B_lo);
       }
-      out.t.push_back(b_lo);
+      for (double b = lo > a ? lo : a + 0.5 * (hi - a); !(lo > a && e_lo <= tol);) {
+        b = a + 0.5 * (b - a);
+        if (!(b > a)) throw Error("tolerance = " + fmt_number(tol) + ": no chord from t = " + fmt_number(a) + " holds it");
+        lo = b, B_lo = point(b), e_lo = bound(a, f.A, b, B_lo);
+      }
+      out.t.push_back(lo);
       out.e.push_back(e_lo);
-      step = std::max(lo - xa, 0.0);
-      if (!(step > 0)) step = in_s ? std::sqrt(8 * tol) : tb - ta;
-      a = b_lo, A = B_lo;
-      (void)reached_end;
+      out.p.push_back(B_lo);
+      step = lo - a;
+      f = from(lo, B_lo);
     }
     return out;
   }
@@ -372,7 +389,6 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   if (options.min_points > options.max_points)
     throw Error("min_points = " + std::to_string(options.min_points) + " is above max_points = " +
                 std::to_string(options.max_points));
-  Tessellator<D> tess{curve, options, pieces_of(curve), {}};
   // Below the rounding of the coordinates no bound can certify a chord.
   double coordinate = 0;
   for (const auto& p : curve.poles())
@@ -381,9 +397,16 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   if (options.tolerance <= floor)
     throw Error("tolerance = " + fmt_number(options.tolerance) + " is below what doubles resolve at these coordinates (" +
                 fmt_number(floor) + ")");
-  tess.table = sqrt_curvature_table(tess.pieces, 1e-7);
+  const Tessellator<D> tess{curve, options, pieces_of(curve)};
   Tessellation<D> out;
-  out.optimal_segments = tess.table.back().second / std::sqrt(8 * options.tolerance);
+  // N* per piece, an estimate by 5-point Gauss–Legendre on its halves (for the first steps,
+  // the count check and the report; optimal_segment_count is the accurate one).
+  std::vector<double> piece_star;
+  const double unit = std::sqrt(8 * options.tolerance);
+  for (const auto& p : tess.pieces) {
+    piece_star.push_back((gauss5<D>(p.h, 0, 0.5) + gauss5<D>(p.h, 0.5, 1)) / unit);
+    out.optimal_segments += piece_star.back();
+  }
   const Domain dom = curve.domain();
   // Forced vertices: the ends, knots of multiplicity >= degree, cusps.
   std::vector<double> forced{dom.first};
@@ -399,14 +422,23 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     throw Error("tolerance = " + fmt_number(options.tolerance) + " needs about " +
                 fmt_number(std::ceil(needed + 1)) + " points, above max_points = " + std::to_string(options.max_points));
   std::vector<double> params{dom.first};
+  std::vector<Vec<D>> points{tess.point(dom.first)};
   std::vector<double> bounds;
   for (std::size_t r = 0; r + 1 < forced.size(); ++r) {
-    auto [t, e] = tess.run(forced[r], forced[r + 1]);
-    if (params.size() + t.size() - 1 > options.max_points) {
+    // The first step: the run's share of N*, spread evenly over its parameter.
+    const double ta = forced[r], tb = forced[r + 1];
+    double star = 0;
+    for (std::size_t k = 0; k < tess.pieces.size(); ++k) {
+      const auto& p = tess.pieces[k];
+      const double overlap = std::min(tb, p.last) - std::max(ta, p.first);
+      if (overlap > 0) star += piece_star[k] * overlap / (p.last - p.first);
+    }
+    auto [t, e, p] = tess.run(ta, points.back(), tb, (tb - ta) / std::max(1.0, std::ceil(star)));
+    if (params.size() + t.size() - 1 > options.max_points)
       throw Error("tolerance = " + fmt_number(options.tolerance) + " needs more than max_points = " +
                   std::to_string(options.max_points) + " points");
-    }
     params.insert(params.end(), t.begin() + 1, t.end());
+    points.insert(points.end(), p.begin() + 1, p.end());
     bounds.insert(bounds.end(), e.begin(), e.end());
     out.forced.push_back(params.size() - 1);
   }
@@ -416,22 +448,22 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   const auto split = [&](std::size_t i) {
     const double m = 0.5 * (params[i] + params[i + 1]);
     params.insert(params.begin() + static_cast<std::ptrdiff_t>(i + 1), m);
+    points.insert(points.begin() + static_cast<std::ptrdiff_t>(i + 1), tess.point(m));
     bounds.insert(bounds.begin() + static_cast<std::ptrdiff_t>(i + 1), 0.0);
     for (auto& f : out.forced)
       if (f > i) ++f;
-    for (std::size_t k = i; k <= i + 1; ++k)
-      bounds[k] = tess.bound(params[k], params[k + 1], tess.point(params[k]), tess.point(params[k + 1], true));
+    for (std::size_t k = i; k <= i + 1; ++k) bounds[k] = tess.bound(params[k], points[k], params[k + 1], points[k + 1]);
   };
   const auto is_forced = [&](std::size_t i) { return std::binary_search(out.forced.begin(), out.forced.end(), i); };
   for (bool changed = true; changed && params.size() < options.max_points;) {
     changed = false;
     for (std::size_t i = 0; i + 1 < params.size() && params.size() < options.max_points; ++i) {
-      const Vec<D> a = tess.point(params[i]), b = tess.point(params[i + 1], true);
-      if (options.max_length && distance(a, b) > *options.max_length && params[i + 1] > params[i]) {
+      const Vec<D> a = points[i], b = points[i + 1];
+      if (options.max_length && distance(a, b) > *options.max_length) {
         split(i);
         changed = true;
       } else if (options.max_angle_deg && i > 0 && !is_forced(i) &&
-                 angle_deg(tess.point(params[i - 1]), a, b) > *options.max_angle_deg) {
+                 angle_deg(points[i - 1], a, b) > *options.max_angle_deg) {
         split(i);
         split(i - 1);
         changed = true;
@@ -445,8 +477,7 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     split(widest);
   }
   out.params = std::move(params);
-  for (std::size_t i = 0; i < out.params.size(); ++i)
-    out.points.push_back(tess.point(out.params[i], i + 1 == out.params.size()));
+  out.points = std::move(points);
   out.deviation_bounds = std::move(bounds);
   out.max_deviation = *std::max_element(out.deviation_bounds.begin(), out.deviation_bounds.end());
   return out;

@@ -36,7 +36,9 @@ void check_points(const std::vector<Vec<D>>& points, std::size_t min_count, cons
   if (points.size() < min_count)
     throw Error(std::string(what) + ": at least " + std::to_string(min_count) +
                 " are needed, got " + std::to_string(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) check_finite(points[i], fmt_index(what, i));
+  // The name is formatted only for the message: construction checks every pole.
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!is_finite(points[i])) check_finite(points[i], fmt_index(what, i));
 }
 
 template <int D>

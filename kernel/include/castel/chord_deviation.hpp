@@ -29,6 +29,10 @@ namespace castel {
 template <int D>
 std::vector<Vec<D + 1>> restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1);
 
+/// The same into `out` (resized; its storage reused, for loops that restrict many times).
+template <int D>
+void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::vector<Vec<D + 1>>& out);
+
 /// The certified bound of the header's comment for the curve with homogeneous control points
 /// `h` (all of it) and the segment [A, B].
 template <int D>

@@ -43,7 +43,7 @@ struct Tessellation {
   std::vector<double> deviation_bounds;
   std::vector<std::size_t> forced;  ///< indices of the forced vertices (ends, C0 knots, cusps), increasing
   double max_deviation = 0;         ///< the largest of deviation_bounds
-  double optimal_segments = 0;      ///< N* for this tolerance (the sqrt-curvature integral)
+  double optimal_segments = 0;      ///< N* estimated (within 20%, worst near inflections); optimal_segment_count is accurate
 };
 
 /// The certified tessellation of `curve` (a periodic curve over one period, closed). Throws
