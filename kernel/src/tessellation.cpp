@@ -287,14 +287,15 @@ struct Tessellator {
   };
 
   // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
-  // each vertex the farthest next one whose chord's bound holds (within 1.5% of the
+  // each vertex the farthest next one whose chord's bound holds (within 3% of the
   // tolerance, or to the run's end), which for bounds that grow with the chord is the least
   // count (the interval-covering argument). The trial ends come from sqrt(bound) growing
   // about linearly with the step (a chord's sagitta is k ds^2 / 8): the previous step first,
   // then that model's root, then regula falsi (Illinois) on the bracket. Trials use the
   // parts' own ends; an accepted chord is certified again against the kernel's points.
   Run run(double ta, const Vec<D>& A, double tb, double first_step) const {
-    const double tol = options.tolerance, target = std::sqrt(tol);
+    // Trials aim at 0.985 tol, the middle of the accepted window [0.97 tol, tol].
+    const double tol = options.tolerance, target = std::sqrt(0.985 * tol);
     Run out{{ta}, {}, {A}};
     From f = from(ta, A);
     double step = first_step;
@@ -302,7 +303,7 @@ struct Tessellator {
     while (f.a < tb) {
       if (out.t.size() > options.max_points) return out;  // the caller reports the count
       const double a = f.a;
-      double lo = a, g_lo = -target, hi = tb, g_hi = 0;  // g = sqrt(bound) - sqrt(tol)
+      double lo = a, g_lo = -target, hi = tb, g_hi = 0;  // g = sqrt(bound) - target
       bool bracketed = false;
       double e_lo = 0;
       Vec<D> B_lo;
@@ -315,7 +316,7 @@ struct Tessellator {
         const double g = std::sqrt(e) - target;
         if (e <= tol) {
           lo = x, g_lo = g, e_lo = e;
-          if (x == tb || e >= 0.985 * tol) break;
+          if (x == tb || e >= 0.97 * tol) break;
           if (kept == -1) g_hi *= 0.5;
           kept = -1;
         } else {
