@@ -705,11 +705,13 @@ BOOST_AUTO_TEST_CASE(tessellate_wires_report_their_gaps) {
   const auto& v = coarse["wires"][0];
   BOOST_TEST(v["watertight"] == true);
   BOOST_TEST(v["joints"][0]["shared"] == true);
-  // The shared vertex is the midpoint of (2, 0, 1) and (2, 0, 1.01), once in the wire.
-  const std::size_t joint = coarse["curves"][0]["points"].size() - 1;
+  // The shared vertex is the midpoint of (2, 0, 1) and (2, 0, 1.01), once in the wire, where
+  // the second link starts; the segments it ends are certified against it (and halved where
+  // needed), so the wire keeps the tolerance.
+  const std::size_t joint = v["link_starts"][1].get<std::size_t>();
   BOOST_TEST(v["points"][joint][2].get<double>() == 0.5 * (1 + 1.01));
-  BOOST_TEST(v["points"].size() == joint + coarse["curves"][1]["points"].size());
-  BOOST_TEST(v["max_deviation"].get<double>() <= 0.02 + 0.005 + 1e-12);
+  BOOST_TEST(v["points"].size() >= joint + coarse["curves"][1]["points"].size());
+  BOOST_TEST(v["max_deviation"].get<double>() <= 0.02);
 }
 
 BOOST_AUTO_TEST_CASE(tessellate_csv_and_obj_are_well_formed) {

@@ -105,15 +105,18 @@ BOOST_AUTO_TEST_CASE(a_gap_below_the_tolerance_is_closed_at_its_midpoint) {
   BOOST_TEST(same_bits(w.joints[0].point, mid));
   BOOST_TEST(same_bits(w.curves[0].points.back(), mid));
   BOOST_TEST(same_bits(w.curves[1].points.front(), mid));
-  // Each end moved by gap / 2: the two segments at the joint grow by that, no other one.
-  BOOST_TEST(w.curves[0].deviation_bounds.back() == ta.deviation_bounds.back() + gap / 2, boost::test_tools::tolerance(1e-9));
-  BOOST_TEST(w.curves[0].deviation_bounds.back() >= ta.deviation_bounds.back() + distance(ta.points.back(), mid));
-  BOOST_TEST(w.curves[1].deviation_bounds.front() == tb.deviation_bounds.front() + gap / 2, boost::test_tools::tolerance(1e-9));
+  // Each end moved by gap / 2 off its curve; the segments it ends are certified again
+  // against it and halved where that is over the tolerance: every bound keeps the tolerance,
+  // the other segments are untouched, and a moved end at most adds vertices.
+  for (const auto& c : w.curves)
+    for (double e : c.deviation_bounds) BOOST_TEST(e <= tol);
+  BOOST_TEST(w.curves[0].deviation_bounds.back() >= distance(ta.points.back(), mid));
+  BOOST_TEST(w.curves[1].deviation_bounds.front() >= distance(tb.points.front(), mid));
   BOOST_TEST(w.curves[0].deviation_bounds.front() == ta.deviation_bounds.front());
   BOOST_TEST(w.curves[1].deviation_bounds.back() == tb.deviation_bounds.back());
-  BOOST_TEST(w.max_deviation <= tol + gap / 2 + 1e-12);
-  BOOST_TEST(w.max_deviation > tol / 2);
-  BOOST_TEST(w.points.size() == ta.points.size() + tb.points.size() - 1);
+  BOOST_TEST(w.max_deviation <= tol);
+  BOOST_TEST(w.points.size() >= ta.points.size() + tb.points.size() - 1);
+  BOOST_TEST(w.points.size() <= ta.points.size() + tb.points.size() + 3);
   check_bounds(links, w);
 }
 

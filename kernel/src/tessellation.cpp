@@ -376,6 +376,15 @@ double angle_deg(const Vec<D>& a, const Vec<D>& b, const Vec<D>& c) {
 }  // namespace
 
 template <int D>
+double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B) {
+  if (!(a < b) || !curve.domain().contains(a) || !curve.domain().contains(b))
+    throw Error("[a, b] = [" + fmt_number(a) + ", " + fmt_number(b) + "] must be an interval inside the domain");
+  const TessellationOptions options;
+  const Tessellator<D> tess{curve, options, pieces_of(curve)};
+  return tess.bound(a, A, b, B);
+}
+
+template <int D>
 double optimal_segment_count(const BSpline<D>& curve, double tolerance) {
   check_positive("tolerance", tolerance);
   const auto pieces = pieces_of(curve);
@@ -484,6 +493,8 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   return out;
 }
 
+template double chord_bound<2>(const BSpline<2>&, double, double, const Vec<2>&, const Vec<2>&);
+template double chord_bound<3>(const BSpline<3>&, double, double, const Vec<3>&, const Vec<3>&);
 template double optimal_segment_count<2>(const BSpline<2>&, double);
 template double optimal_segment_count<3>(const BSpline<3>&, double);
 template Tessellation<2> tessellate<2>(const BSpline<2>&, const TessellationOptions&);

@@ -29,16 +29,39 @@ void reverse_in_place(Tessellation<D>& t) {
   for (auto& f : t.forced) f = n - 1 - f;
 }
 
-// Moves a polyline's end vertex to `to`; the segment it ends grows by the distance moved,
-// rounded up so that the bound stays a bound.
+// The bound of segment i (vertices i, i + 1) against its vertices as they are now, the
+// curve's parameters in either order.
 template <int D>
-void move_end(Tessellation<D>& t, bool last, const Vec<D>& to) {
+double segment_bound(const Tessellation<D>& t, const BSpline<D>& curve, std::size_t i) {
+  const bool forward = t.params[i] < t.params[i + 1];
+  const std::size_t a = forward ? i : i + 1, b = forward ? i + 1 : i;
+  return chord_bound(curve, t.params[a], t.params[b], t.points[a], t.points[b]);
+}
+
+// Moves a polyline's end vertex to `to` (a joint's shared point, off the curve by at most
+// half the tolerance) and certifies the end segment again against it; where that is over
+// the tolerance, the segment is halved at its middle parameter (a vertex on the curve) until
+// it holds: the bound of a chord ending at `to` tends to the distance moved, below tol / 2.
+template <int D>
+void move_end(Tessellation<D>& t, const BSpline<D>& curve, bool last, const Vec<D>& to, double tolerance) {
   Vec<D>& v = last ? t.points.back() : t.points.front();
-  const double moved = distance(v, to);
+  if (v == to) return;
   v = to;
-  if (moved > 0 && !t.deviation_bounds.empty()) {
-    double& bound = last ? t.deviation_bounds.back() : t.deviation_bounds.front();
-    bound = std::nextafter(bound + moved, std::numeric_limits<double>::infinity());
+  for (int k = 0; k < 64; ++k) {
+    const std::size_t i = last ? t.points.size() - 2 : 0;
+    const double bound = segment_bound(t, curve, i);
+    t.deviation_bounds[i] = bound;
+    if (bound <= tolerance) return;
+    const double m = 0.5 * (t.params[i] + t.params[i + 1]);
+    const auto at = static_cast<std::ptrdiff_t>(i + 1);
+    t.params.insert(t.params.begin() + at, m);
+    t.points.insert(t.points.begin() + at, curve.evaluate(m));
+    t.deviation_bounds.insert(t.deviation_bounds.begin() + at, 0.0);
+    for (auto& f : t.forced)
+      if (f > i) ++f;
+    // The half away from the moved vertex joins two curve points.
+    const std::size_t inner = last ? i : i + 1;
+    t.deviation_bounds[inner] = segment_bound(t, curve, inner);
   }
 }
 
@@ -72,8 +95,8 @@ WireTessellation<D> join_tessellations(const std::vector<ChainLink<D>>& links, s
     joint.shared = joint.gap <= tolerance;
     if (joint.shared) {
       joint.point = a == b ? a : 0.5 * (a + b);
-      move_end(in, true, joint.point);
-      move_end(next, false, joint.point);
+      move_end(in, *links[j].curve, true, joint.point, tolerance);
+      move_end(next, *links[(j + 1) % n].curve, false, joint.point, tolerance);
     }
     out.watertight = out.watertight && joint.shared;
     out.joints.push_back(joint);

@@ -53,6 +53,12 @@ struct Tessellation {
 template <int D>
 Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& options);
 
+/// A certified upper bound on the distance from every point of `curve` over [a, b] (within
+/// its domain, a < b) to the segment [A, B], wherever A and B are (chord_deviation.hpp, on
+/// each Bézier piece the range crosses).
+template <int D>
+double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B);
+
 /// N* = (1/sqrt(8 tolerance)) * integral of sqrt(curvature) ds over the curve, the
 /// asymptotic minimum of segments for the chord tolerance (peers.md §4), by Gauss–Legendre
 /// quadrature on each Bézier piece (relative error below 1e-6 for pieces without

@@ -3,11 +3,12 @@
 // polyline is watertight wherever its curves meet within the tolerance.
 //
 // Where two curve ends differ by a gap g <= tolerance, the shared vertex is their midpoint
-// and each polyline's end vertex moves by g / 2. Moving a chord's end by g moves every point
-// of the chord by at most g (a chord point is (1 - s) P + s Q), so the moved segment's
-// deviation bound grows by the distance its end moved: the wire keeps a certified bound,
-// which may exceed the tolerance by up to half the largest gap it closed. A gap above the
-// tolerance is not closed: both ends stay, the joint says so, and the wire is not watertight.
+// and each polyline's end vertex moves by g / 2 off its curve. The end segment is certified
+// again against the moved vertex (chord_bound takes any chord) and halved at its middle
+// parameter while that is over the tolerance, which ends: the bound of a chord from the
+// moved vertex tends to g / 2 <= tol / 2. So every segment of the wire keeps the tolerance.
+// A gap above the tolerance is not closed: both ends stay, the joint says so, and the wire
+// is not watertight.
 #pragma once
 
 #include <cstddef>
@@ -30,8 +31,8 @@ template <int D>
 struct WireTessellation {
   /// One per link, in the direction the wire runs it: a reversed link's params decrease, its
   /// points, deviation_bounds and forced run from its parameter end to its start. The end
-  /// vertices are the joints' shared points, and the bounds of the segments they moved have
-  /// grown by the distance moved (max_deviation too).
+  /// vertices are the joints' shared points; the segments they end are certified against
+  /// them (and halved where needed: a moved end may add vertices).
   std::vector<Tessellation<D>> curves;
   std::vector<TessellatedJoint<D>> joints;  ///< links - 1 for an open wire, links when closed
   /// The wire as one polyline: each shared joint vertex once; both ends of an open joint.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "castel/curve_sampling.hpp"
 #include "castel/document.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
@@ -41,15 +42,6 @@ struct CurveSamples {
   std::vector<Sample> samples;
 };
 
-// N parameters evenly spaced over [a, b], both ends included exactly.
-std::vector<double> even_parameters(const Domain& dom, int n) {
-  std::vector<double> t(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    t[static_cast<std::size_t>(i)] = dom.first + dom.length() * (static_cast<double>(i) / (n - 1));
-  t.back() = dom.last;
-  return t;
-}
-
 template <int D>
 std::vector<CurveSamples> evaluate_document(const DocumentOf<D>& doc, const EvalOptions& o) {
   const Extrapolation policy = parse_extrapolation(o.extrapolate);
@@ -62,7 +54,7 @@ std::vector<CurveSamples> evaluate_document(const DocumentOf<D>& doc, const Eval
   for (std::size_t index : chosen) {
     const auto& c = doc.curves[index];
     const Domain dom = domain_of<D>(c.curve);
-    const auto params = o.n > 0 ? even_parameters(dom, o.n) : o.at;
+    const auto params = o.n > 0 ? uniform_parameters(dom, static_cast<std::size_t>(o.n)) : o.at;
     CurveSamples cs{c.name.empty() ? std::to_string(index) : c.name, index, kind_name(c.source), {}};
     for (std::size_t i = 0; i < params.size(); ++i) {
       const double t = params[i];

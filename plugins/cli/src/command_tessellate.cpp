@@ -40,6 +40,7 @@ struct TessellatedCurve {
   std::size_t index;
   Tessellation<D> polyline;
   double conversion_error;  // the B-spline form's distance to the source (Lagrange only)
+  double n_star;            // optimal_segment_count: tessellate's own figure is an estimate
 };
 
 template <int D>
@@ -97,7 +98,8 @@ TessellatedDocument<D> tessellate_document(const DocumentOf<D>& doc, const Tesse
     } catch (const Error& e) {
       throw Error("curve " + name + ": " + e.what());
     }
-    out.curves.push_back({name, index, std::move(t), converted.error});
+    out.curves.push_back({name, index, std::move(t), converted.error,
+                          optimal_segment_count(converted.curve, options.tolerance)});
     curves.push_back(std::move(converted.curve));
   }
   if (!c.curve.empty()) return out;  // one curve: no wire is whole
@@ -143,7 +145,7 @@ std::string as_json(const TessellatedDocument<D>& d, const TessellateCommand& c)
                         {"deviation_bounds", t.deviation_bounds},
                         {"forced", t.forced},
                         {"segments", t.points.size() - 1},
-                        {"n_star", t.optimal_segments}};
+                        {"n_star", tc.n_star}};
     if (tc.conversion_error > 0) j["conversion_error"] = tc.conversion_error;
     curves.push_back(std::move(j));
   }
