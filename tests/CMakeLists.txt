@@ -56,6 +56,19 @@ foreach(src ${CASTEL_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
 endforeach()
 
+# The bundled sample's test rebuilds it with the command-line tool's generator and reads its
+# STEP and IGES files where the OCCT adapter is built.
+if(TARGET test_samples)
+  target_sources(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/carbody_sample.cpp)
+  target_include_directories(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
+  if(TARGET castel_occt)
+    target_link_libraries(test_samples PRIVATE castel::occt)
+    target_compile_definitions(test_samples PRIVATE CASTEL_TEST_WITH_OCCT=1)
+  else()
+    target_compile_definitions(test_samples PRIVATE CASTEL_TEST_WITH_OCCT=0)
+  endif()
+endif()
+
 # The command-line tests run the castel binary itself.
 if(TARGET castel AND TARGET test_cli)
   find_package(nlohmann_json 3 REQUIRED)

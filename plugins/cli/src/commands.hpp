@@ -14,6 +14,7 @@ Action add_eval(CLI::App& app);
 Action add_convert(CLI::App& app);
 Action add_fit(CLI::App& app);
 Action add_analyze(CLI::App& app);
+Action add_sample(CLI::App& app);
 #if CASTEL_CLI_WITH_VERIFY
 Action add_verify(CLI::App& app);  // needs the OCCT and CGAL adapters
 #endif

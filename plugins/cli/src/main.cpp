@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   std::map<const CLI::App*, castel::cli::Action> actions;
   for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert, castel::cli::add_fit,
                     castel::cli::add_analyze
+                    , castel::cli::add_sample
 #if CASTEL_CLI_WITH_VERIFY
                     , castel::cli::add_verify
 #endif
