@@ -475,7 +475,13 @@ BOOST_AUTO_TEST_CASE(verify_on_real_files, *boost::unit_test::precondition(caste
 
 // castel analyze: every joint, knot and seam, worst first; JSON as DESIGN.md; --fail-on.
 BOOST_AUTO_TEST_CASE(analyze_the_bundled_sample) {
-  const Run text = cli("analyze");
+  // With no FILE: the car-body sample (data/samples/README.md states its continuity).
+  const Run carbody = cli("analyze");
+  BOOST_TEST(carbody.code == 0, carbody.err);
+  BOOST_TEST(carbody.out.find("carbody.json: 65 places (12 joints, 52 knots, 1 seam): G3 8, G2 49, G1 5, G0 3, gaps 0\n") !=
+                 std::string::npos,
+             carbody.out);
+  const Run text = cli("analyze " + sample);
   BOOST_TEST(text.code == 0, text.err);
   BOOST_TEST(text.out.find("lecture.json: 7 places (5 joints, 2 knots, 0 seams): G3 0, G2 1, G1 2, G0 4, gaps 0\n"
                             "  tolerances: position 0.001 mm, angle 0.0573 deg, curvature 1%, derivatives 0.001\n") != std::string::npos,

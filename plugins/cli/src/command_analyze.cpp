@@ -230,7 +230,7 @@ Action add_analyze(CLI::App& app) {
   return [o]() {
     if (o->comb > 0 && o->format != "json") throw Error("--comb: the comb data is JSON; add --format json");
     std::vector<std::string> files = o->files;
-    if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/lecture.json");
+    if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/carbody.json");
     const int required = o->fail_on.empty() ? -1 : o->fail_on[1] - '0';
     bool failed = false;
     std::string text;
