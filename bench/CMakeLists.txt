@@ -13,3 +13,9 @@ if(NOT _castel_bench_real)
   get_filename_component(_castel_bench_real ${PROJECT_SOURCE_DIR}/../shared/data/real REALPATH)
 endif()
 target_compile_definitions(bench_analysis PRIVATE CASTEL_REAL_DATA_DEFAULT="${_castel_bench_real}")
+
+# Tessellation against GCPnts_TangentialDeflection and GCPnts_QuasiUniformDeflection on the
+# real files' B-spline edges; the same folder of real files.
+add_executable(bench_tessellation bench_tessellation.cpp)
+target_link_libraries(bench_tessellation PRIVATE castel::kernel castel::occt TKGeomBase benchmark::benchmark castel_warnings)
+target_compile_definitions(bench_tessellation PRIVATE CASTEL_REAL_DATA_DEFAULT="${_castel_bench_real}")
