@@ -673,9 +673,10 @@ BOOST_AUTO_TEST_CASE(closed_curves) {
   }
 }
 
-// A curve that folds back within one chord: collinear poles (0,0),(3,0),(-2,0),(1,0), a line
-// that runs past both ends of its chord (0,0)-(1,0) and back; every mid-point or sag test
-// against the chord's line sees 0. Then the same lifted off the line by 1e-3.
+// A curve that folds back within one chord: collinear poles (0,0),(3,0),(-2,0),(1,0), which
+// runs to (1,0), back to (0,0) and on to (1,0) (cusps at t = 1/4 and 3/4, forced vertices);
+// every sag test against a chord's line sees 0. Then the same lifted off the line by 1e-3
+// (no cusp: two tight turns), and a hairpin that overruns its own chord.
 BOOST_AUTO_TEST_CASE(curve_folding_back_within_one_chord) {
   const auto fold = bezier_as_bspline<2>({{{0, 0}}, {{3, 0}}, {{-2, 0}}, {{1, 0}}});
   for (const double tol : {1e-2, 1e-4}) {
@@ -683,7 +684,32 @@ BOOST_AUTO_TEST_CASE(curve_folding_back_within_one_chord) {
     BOOST_TEST(c.segments() >= 2u);  // one chord deviates by about 0.5
   }
   const auto lifted = bezier_as_bspline<3>({{{0, 0, 0}}, {{3, 1e-3, 0}}, {{-2, -1e-3, 1e-3}}, {{1, 0, 0}}});
-  checked(lifted, 1e-4, "lifted fold at 1e-4");
+  const auto l = checked(lifted, 1e-4, "lifted fold at 1e-4");
+  BOOST_TEST(static_cast<double>(l.segments()) <= 1.5 * l.t.optimal_segments + 2);
+  // A hairpin: out to x = 1.5 and back to (0.5, 0), past its own chord from (0, 0).
+  const auto hairpin = bezier_as_bspline<2>({{{0, 0}}, {{2, 0.2}}, {{2, -0.2}}, {{0.5, 0}}});
+  for (const double tol : {1e-2, 1e-4}) {
+    const auto h = checked(hairpin, tol, "hairpin at " + std::to_string(tol));
+    BOOST_TEST(h.segments() >= 2u);
+    BOOST_TEST(static_cast<double>(h.segments()) <= 1.5 * h.t.optimal_segments + 2);
+  }
+}
+
+// The measurement itself, on chords whose deviation is known in closed form: a 90-degree arc
+// of radius 1 against its chord (the sagitta 1 - cos(pi / 4)), and the collinear fold
+// x(t) = 9t - 24t^2 + 16t^3 (x' = 0 at t = 1/4, x = 1, and t = 3/4, x = 0: it runs to the
+// chord's end, back to its start and on to its end) against its chord (deviation 0) and
+// against the chord (0,0)-(0.5,0) (deviation 0.5, at x = 1).
+BOOST_AUTO_TEST_CASE(true_deviation_measures_known_chords) {
+  const auto arc = nurbs_arc(Vec2{{0, 0}}, 1.0, 0.0, std::numbers::pi / 2);
+  const Domain d = arc.domain();
+  const auto arc_at = [&](double t) { return arc.evaluate(t); };
+  const double sag = true_deviation<2>(arc_at, d.first, d.last, arc.evaluate(d.first), arc.evaluate(d.last));
+  BOOST_TEST(sag == 1 - std::cos(std::numbers::pi / 4), boost::test_tools::tolerance(1e-12));
+  const auto fold = bezier_as_bspline<2>({{{0, 0}}, {{3, 0}}, {{-2, 0}}, {{1, 0}}});
+  const auto fold_at = [&](double t) { return fold.evaluate(t); };
+  BOOST_TEST(true_deviation<2>(fold_at, 0.0, 1.0, Vec2{{0, 0}}, Vec2{{0.5, 0}}) == 0.5, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(true_deviation<2>(fold_at, 0.0, 1.0, Vec2{{0, 0}}, Vec2{{1, 0}}) <= 1e-15);
 }
 
 // A nearly straight S (an inflection in the middle): one chord at a tolerance above its sag
