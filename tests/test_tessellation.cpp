@@ -73,7 +73,6 @@ BOOST_AUTO_TEST_CASE(random_curves_are_certified_with_close_to_the_fewest_points
     for (std::size_t i = 0; i < t.params.size(); ++i)
       BOOST_TEST((t.points[i] == c.evaluate(t.params[i], Extrapolation::error, i + 1 == t.params.size() ? Side::left : Side::right)));
     const double star = optimal_segment_count(c, tol);
-    BOOST_TEST(t.optimal_segments == star, boost::test_tools::tolerance(0.2));  // an estimate
     const auto n = static_cast<double>(t.params.size() - 1);
     BOOST_TEST(n <= 1.5 * star + static_cast<double>(t.forced.size()) + 1);
     if (star >= 4 && t.forced.size() == 2) ratios.push_back(n / star);
@@ -129,7 +128,7 @@ BOOST_AUTO_TEST_CASE(limits_on_angle_length_and_count) {
   const BSpline<2> s = to_bspline(Bezier<2>({Vec2{{0, 0}}, Vec2{{0, 100}}, Vec2{{100, 100}}, Vec2{{100, 0}}}));
   const auto plain = tessellate(s, {0.25});
   // The reference of peers.md §4: N* = 10 sqrt 3 = 17.32 at 0.25; kurbo's flattening takes 19.
-  BOOST_TEST(plain.optimal_segments == 10 * std::sqrt(3.0), boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(optimal_segment_count(s, 0.25) == 10 * std::sqrt(3.0), boost::test_tools::tolerance(1e-6));
   BOOST_TEST(plain.params.size() - 1 == 18u);
   TessellationOptions o{0.25};
   o.max_angle_deg = 2.0;

@@ -138,6 +138,25 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
 }
 
 template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
+                             int depth) {
+  const double whole = chord_deviation_bound<D>(h, A, B);
+  if (whole <= refine_above || depth <= 0 || h.size() < 3) return whole;
+  // de Casteljau at 1/2: the left half's poles are the triangle's first column, the right
+  // half's its last diagonal.
+  const std::size_t n = h.size() - 1;
+  std::vector<Vec<D + 1>> left(h.begin(), h.end()), right(h.size());
+  right[n] = left[n];
+  for (std::size_t r = 1; r <= n; ++r) {
+    for (std::size_t i = n; i >= r; --i) left[i] = 0.5 * (left[i - 1] + left[i]);
+    right[n - r] = left[n];
+  }
+  const double halves = std::max(chord_deviation_bound<D>(std::span<const Vec<D + 1>>(left), A, B, refine_above, depth - 1),
+                                 chord_deviation_bound<D>(std::span<const Vec<D + 1>>(right), A, B, refine_above, depth - 1));
+  return std::min(whole, halves);
+}
+
+template <int D>
 double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const Vec<D>& A, const Vec<D>& B) {
   const std::vector<Vec<D + 1>> h = curve.homogeneous();
   const auto part = restrict_homogeneous<D>(h, u0, u1);
@@ -150,6 +169,8 @@ template void restrict_homogeneous<3>(std::span<const Vec<4>>, double, double, s
 template std::vector<Vec<4>> restrict_homogeneous<3>(std::span<const Vec<4>>, double, double);
 template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&);
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);
+template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&, double, int);
+template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&, double, int);
 template double chord_deviation_bound<2>(const Bezier<2>&, double, double, const Vec<2>&, const Vec<2>&);
 template double chord_deviation_bound<3>(const Bezier<3>&, double, double, const Vec<3>&, const Vec<3>&);
 

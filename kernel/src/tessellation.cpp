@@ -266,10 +266,18 @@ struct Tessellator {
     out.B = project<D>(out.parts[out.count - 1].back());
   }
 
+  // Where a part's bound is over the tolerance but within 4 times it, halving the part
+  // (up to 4 times) may show the chord holds after all: the hull terms are loose on long or
+  // unevenly parametrised high-degree parts.
   double certify(const From& f, const Trial& t, const Vec<D>& B) const {
     double e = 0;
-    for (std::size_t i = 0; i < t.count; ++i)
-      e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(t.parts[i]), f.A, B));
+    for (std::size_t i = 0; i < t.count; ++i) {
+      const std::span<const Vec<D + 1>> part(t.parts[i]);
+      double ei = chord_deviation_bound<D>(part, f.A, B);
+      if (ei > options.tolerance && ei < 4 * options.tolerance)
+        ei = chord_deviation_bound<D>(part, f.A, B, options.tolerance, 4);
+      e = std::max(e, ei);
+    }
     return e;
   }
 
@@ -293,13 +301,39 @@ struct Tessellator {
   // about linearly with the step (a chord's sagitta is k ds^2 / 8): the previous step first,
   // then that model's root, then regula falsi (Illinois) on the bracket. Trials use the
   // parts' own ends; an accepted chord is certified again against the kernel's points.
-  Run run(double ta, const Vec<D>& A, double tb, double first_step) const {
-    // Trials aim at 0.985 tol, the middle of the accepted window [0.97 tol, tol].
-    const double tol = options.tolerance, target = std::sqrt(0.985 * tol);
+  // The step whose sagitta k |C'|^2 dt^2 / 8 is `aim`, from the curvature at the start of f's
+  // piece part (its first three poles); the rest of the piece where it is straight there.
+  double predicted_step(const From& f, double aim) const {
+    const Piece<D>& p = pieces[f.k];
+    const auto& r = f.right;
+    const double span = p.last - f.a;
+    if (r.size() < 3 || !(span > 0)) return span;
+    const double n = static_cast<double>(r.size() - 1);
+    const std::size_t w = static_cast<std::size_t>(D);
+    const Vec<D + 1> a1 = n * (r[1] - r[0]), a2 = n * (n - 1) * (r[2] - 2.0 * r[1] + r[0]);
+    Vec<D> d1, d2;
+    for (std::size_t k = 0; k < w; ++k) d1[k] = (a1[k] - a1[w] * f.A[k]) / r[0][w];
+    for (std::size_t k = 0; k < w; ++k) d2[k] = (a2[k] - 2 * a1[w] * d1[k] - a2[w] * f.A[k]) / r[0][w];
+    const double speed2 = dot(d1, d1), across = cross_norm(d1, d2);
+    if (!(across > 0 && speed2 > 0)) return span;
+    // k |C'|^2 = |C' x C''| / |C'|: dv = sqrt(8 aim |C'| / |C' x C''|).
+    return span * std::min(1.0, std::sqrt(8 * aim * std::sqrt(speed2) / across));
+  }
+
+  Run run(double ta, const Vec<D>& A, double tb) const {
+    // Trials aim at 0.995 tol, the middle of the accepted window [0.99 tol, tol].
+    const double tol = options.tolerance, target = std::sqrt(0.995 * tol);
     Run out{{ta}, {}, {A}};
     From f = from(ta, A);
-    double step = first_step;
     Trial trial;
+    // The whole run as one chord first: a bound need not grow with the chord (a fold along a
+    // long chord's line deviates from it less than from a short one), and a greedy search
+    // from a large curvature at the start would not find that one chord.
+    {
+      cut(f, tb, trial);
+      const Vec<D> B = point(tb);
+      if (const double e = certify(f, trial, B); e <= tol) return {{ta, tb}, {e}, {A, B}};
+    }
     while (f.a < tb) {
       if (out.t.size() > options.max_points) return out;  // the caller reports the count
       const double a = f.a;
@@ -307,7 +341,9 @@ struct Tessellator {
       bool bracketed = false;
       double e_lo = 0;
       Vec<D> B_lo;
-      double x = std::min(a + step, tb);
+      // (tb itself, not min(x, tb): the run's end may be -0.0, which min would not return.)
+      const auto upto_end = [tb](double x) { return x < tb ? x : tb; };
+      double x = upto_end(a + predicted_step(f, 0.995 * tol));
       int kept = 0;  // Illinois: which end of the bracket stayed last (-1 lo, 1 hi)
       for (int k = 0; k < 60; ++k) {
         if (!(x > a)) x = std::nextafter(a, tb);
@@ -316,7 +352,7 @@ struct Tessellator {
         const double g = std::sqrt(e) - target;
         if (e <= tol) {
           lo = x, g_lo = g, e_lo = e;
-          if (x == tb || e >= 0.97 * tol) break;
+          if (x == tb || e >= 0.99 * tol) break;
           if (kept == -1) g_hi *= 0.5;
           kept = -1;
         } else {
@@ -330,7 +366,7 @@ struct Tessellator {
           // bound is still about 0.
           const double d = lo - a;
           x = g_lo + target > 1e-3 * target ? a + d * target / (g_lo + target) : a + 2 * d;
-          x = std::min(std::max(x, lo + 0.1 * d), tb);
+          x = upto_end(std::max(x, lo + 0.1 * d));
         } else if (lo == a) {
           x = a + 0.5 * (hi - a) * std::min(1.0, target / (g_hi + target));  // nothing acceptable yet
         } else {
@@ -354,7 +390,6 @@ struct Tessellator {
       out.t.push_back(lo);
       out.e.push_back(e_lo);
       out.p.push_back(B_lo);
-      step = lo - a;
       f = from(lo, B_lo);
     }
     return out;
@@ -388,7 +423,7 @@ template <int D>
 double optimal_segment_count(const BSpline<D>& curve, double tolerance) {
   check_positive("tolerance", tolerance);
   const auto pieces = pieces_of(curve);
-  return sqrt_curvature_table(pieces, 1e-10).back().second / std::sqrt(8 * tolerance);
+  return sqrt_curvature_table(pieces, 1e-8).back().second / std::sqrt(8 * tolerance);
 }
 
 template <int D>
@@ -409,14 +444,6 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
                 fmt_number(floor) + ")");
   const Tessellator<D> tess{curve, options, pieces_of(curve)};
   Tessellation<D> out;
-  // N* per piece, an estimate by 5-point Gauss–Legendre on its halves (for the first steps,
-  // the count check and the report; optimal_segment_count is the accurate one).
-  std::vector<double> piece_star;
-  const double unit = std::sqrt(8 * options.tolerance);
-  for (const auto& p : tess.pieces) {
-    piece_star.push_back((gauss5<D>(p.h, 0, 0.5) + gauss5<D>(p.h, 0.5, 1)) / unit);
-    out.optimal_segments += piece_star.back();
-  }
   const Domain dom = curve.domain();
   // Forced vertices: the ends, knots of multiplicity >= degree, cusps.
   std::vector<double> forced{dom.first};
@@ -427,26 +454,19 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   forced.push_back(dom.last);
   std::sort(forced.begin(), forced.end());
   forced.erase(std::unique(forced.begin(), forced.end()), forced.end());
-  const auto needed = static_cast<double>(forced.size() - 1) + out.optimal_segments;
-  if (needed + 1 > static_cast<double>(options.max_points))
-    throw Error("tolerance = " + fmt_number(options.tolerance) + " needs about " +
-                fmt_number(std::ceil(needed + 1)) + " points, above max_points = " + std::to_string(options.max_points));
+  // Over max_points, the message says how many points the tolerance would need: about N*
+  // and one per run.
+  const auto too_many = [&] {
+    const double needed = optimal_segment_count(curve, options.tolerance) + static_cast<double>(forced.size());
+    return Error("tolerance = " + fmt_number(options.tolerance) + " needs about " + fmt_number(std::ceil(needed)) +
+                 " points, above max_points = " + std::to_string(options.max_points));
+  };
   std::vector<double> params{dom.first};
   std::vector<Vec<D>> points{tess.point(dom.first)};
   std::vector<double> bounds;
   for (std::size_t r = 0; r + 1 < forced.size(); ++r) {
-    // The first step: the run's share of N*, spread evenly over its parameter.
-    const double ta = forced[r], tb = forced[r + 1];
-    double star = 0;
-    for (std::size_t k = 0; k < tess.pieces.size(); ++k) {
-      const auto& p = tess.pieces[k];
-      const double overlap = std::min(tb, p.last) - std::max(ta, p.first);
-      if (overlap > 0) star += piece_star[k] * overlap / (p.last - p.first);
-    }
-    auto [t, e, p] = tess.run(ta, points.back(), tb, (tb - ta) / std::max(1.0, std::ceil(star)));
-    if (params.size() + t.size() - 1 > options.max_points)
-      throw Error("tolerance = " + fmt_number(options.tolerance) + " needs more than max_points = " +
-                  std::to_string(options.max_points) + " points");
+    auto [t, e, p] = tess.run(forced[r], points.back(), forced[r + 1]);
+    if (params.size() + t.size() - 1 > options.max_points) throw too_many();
     params.insert(params.end(), t.begin() + 1, t.end());
     points.insert(points.end(), p.begin() + 1, p.end());
     bounds.insert(bounds.end(), e.begin(), e.end());

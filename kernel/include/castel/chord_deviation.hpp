@@ -38,6 +38,15 @@ void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, s
 template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B);
 
+/// The same, tightened where it is above `refine_above`: the curve halved (de Casteljau at
+/// 1/2) and the larger of the halves' bounds taken, down to `depth` halvings. The truth is
+/// the larger of the halves' truths, so this is a bound too; it converges to the truth as
+/// the pieces shrink, where the hull terms of a long or unevenly parametrised piece (a high
+/// degree curve whose poles run past the chord's ends) are loose.
+template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
+                             int depth);
+
 /// The same for `curve` over [u0, u1].
 template <int D>
 double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const Vec<D>& A, const Vec<D>& B);

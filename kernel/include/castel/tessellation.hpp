@@ -2,13 +2,16 @@
 // and whose every chord is proved, by a bound and not by sampling, to stay within the
 // tolerance of the curve it replaces (chord_deviation.hpp), with close to the fewest points.
 //
-// Placement: the asymptotically optimal segment count for a chord tolerance e is
+// Placement: greedily, from each vertex the farthest next one whose chord's certified bound
+// is within the tolerance (accepted from 0.99 of it), which for bounds that grow with the
+// chord gives the fewest chords (the interval-covering argument). The first trial comes from
+// the curvature at the vertex (a chord's sagitta is k ds^2 / 8), the next from sqrt(bound)
+// growing linearly with the step, then regula falsi. Each run between forced vertices is
+// first tried as one chord (a bound need not grow with the chord). Where a part's bound is
+// over the tolerance but within 4 times it, the part is halved (up to 4 times) and the larger
+// half bound taken. The count is compared with the asymptotic optimum
 // N* = (1/sqrt(8 e)) * integral of sqrt(curvature) ds (Levien 2019, "Flattening quadratic
-// Béziers", generalised here to Bézier and B-spline pieces of any degree, rational or not:
-// ../shared/notes/peers.md §4). Points start at equal steps of that integral, then each run
-// between forced vertices is equidistributed on the certified bounds themselves (the
-// minimax partition: every chord's bound as close to the tolerance as the count allows), and
-// the count is the smallest for which every bound is within the tolerance.
+// Béziers", ../shared/notes/peers.md §4), which optimal_segment_count computes.
 //
 // Forced vertices: the ends, every knot whose multiplicity is at least the degree (the curve
 // may have a corner there), and every cusp (a zero of C' inside a span, found on the
@@ -43,7 +46,6 @@ struct Tessellation {
   std::vector<double> deviation_bounds;
   std::vector<std::size_t> forced;  ///< indices of the forced vertices (ends, C0 knots, cusps), increasing
   double max_deviation = 0;         ///< the largest of deviation_bounds
-  double optimal_segments = 0;      ///< N* estimated (within 20%, worst near inflections); optimal_segment_count is accurate
 };
 
 /// The certified tessellation of `curve` (a periodic curve over one period, closed). Throws
@@ -60,9 +62,9 @@ template <int D>
 double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B);
 
 /// N* = (1/sqrt(8 tolerance)) * integral of sqrt(curvature) ds over the curve, the
-/// asymptotic minimum of segments for the chord tolerance (peers.md §4), by Gauss–Legendre
-/// quadrature on each Bézier piece (relative error below 1e-6 for pieces without
-/// inflections; an inflection's sqrt singularity costs a few digits).
+/// asymptotic minimum of segments for the chord tolerance (peers.md §4), by adaptive
+/// Gauss–Legendre quadrature on each Bézier piece (to 1e-8 relative where the integrand is
+/// smooth; an inflection's sqrt singularity costs a few digits).
 template <int D>
 double optimal_segment_count(const BSpline<D>& curve, double tolerance);
 
