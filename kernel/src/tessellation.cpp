@@ -294,13 +294,6 @@ struct Tessellator {
     std::vector<Vec<D>> p;     // the vertices
   };
 
-  // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
-  // each vertex the farthest next one whose chord's bound holds (within 3% of the
-  // tolerance, or to the run's end), which for bounds that grow with the chord is the least
-  // count (the interval-covering argument). The trial ends come from sqrt(bound) growing
-  // about linearly with the step (a chord's sagitta is k ds^2 / 8): the previous step first,
-  // then that model's root, then regula falsi (Illinois) on the bracket. Trials use the
-  // parts' own ends; an accepted chord is certified again against the kernel's points.
   // The step whose sagitta k |C'|^2 dt^2 / 8 is `aim`, from the curvature at the start of f's
   // piece part (its first three poles); the rest of the piece where it is straight there.
   double predicted_step(const From& f, double aim) const {
@@ -320,9 +313,18 @@ struct Tessellator {
     return span * std::min(1.0, std::sqrt(8 * aim * std::sqrt(speed2) / across));
   }
 
+  // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
+  // each vertex the farthest next one whose chord's bound holds (within 1% of the
+  // tolerance, or to the run's end), which for bounds that grow with the chord is the least
+  // count (the interval-covering argument). The trial ends come from sqrt(bound) growing
+  // about linearly with the step (a chord's sagitta is k ds^2 / 8): predicted_step first,
+  // then that model's root, then regula falsi (Illinois) on the bracket. Trials use the
+  // parts' own ends; an accepted chord is certified again against the kernel's points.
+  // Chords are accepted within (1 - 1e-9) tol, so that a wire's joint moved by rounding
+  // (wire_tessellation.hpp) keeps them within tol.
   Run run(double ta, const Vec<D>& A, double tb) const {
     // Trials aim at 0.995 tol, the middle of the accepted window [0.99 tol, tol].
-    const double tol = options.tolerance, target = std::sqrt(0.995 * tol);
+    const double tol = options.tolerance * (1 - 1e-9), target = std::sqrt(0.995 * tol);
     Run out{{ta}, {}, {A}};
     From f = from(ta, A);
     Trial trial;
@@ -411,12 +413,18 @@ double angle_deg(const Vec<D>& a, const Vec<D>& b, const Vec<D>& c) {
 }  // namespace
 
 template <int D>
-double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B) {
+double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B, double refine_above) {
   if (!(a < b) || !curve.domain().contains(a) || !curve.domain().contains(b))
     throw Error("[a, b] = [" + fmt_number(a) + ", " + fmt_number(b) + "] must be an interval inside the domain");
   const TessellationOptions options;
   const Tessellator<D> tess{curve, options, pieces_of(curve)};
-  return tess.bound(a, A, b, B);
+  const auto f = tess.from(a, A);
+  typename Tessellator<D>::Trial trial;
+  tess.cut(f, b, trial);
+  double e = 0;
+  for (std::size_t i = 0; i < trial.count; ++i)
+    e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(trial.parts[i]), A, B, refine_above, 4));
+  return e;
 }
 
 template <int D>
@@ -513,8 +521,8 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   return out;
 }
 
-template double chord_bound<2>(const BSpline<2>&, double, double, const Vec<2>&, const Vec<2>&);
-template double chord_bound<3>(const BSpline<3>&, double, double, const Vec<3>&, const Vec<3>&);
+template double chord_bound<2>(const BSpline<2>&, double, double, const Vec<2>&, const Vec<2>&, double);
+template double chord_bound<3>(const BSpline<3>&, double, double, const Vec<3>&, const Vec<3>&, double);
 template double optimal_segment_count<2>(const BSpline<2>&, double);
 template double optimal_segment_count<3>(const BSpline<3>&, double);
 template Tessellation<2> tessellate<2>(const BSpline<2>&, const TessellationOptions&);

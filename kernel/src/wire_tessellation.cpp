@@ -32,10 +32,10 @@ void reverse_in_place(Tessellation<D>& t) {
 // The bound of segment i (vertices i, i + 1) against its vertices as they are now, the
 // curve's parameters in either order.
 template <int D>
-double segment_bound(const Tessellation<D>& t, const BSpline<D>& curve, std::size_t i) {
+double segment_bound(const Tessellation<D>& t, const BSpline<D>& curve, std::size_t i, double tolerance) {
   const bool forward = t.params[i] < t.params[i + 1];
   const std::size_t a = forward ? i : i + 1, b = forward ? i + 1 : i;
-  return chord_bound(curve, t.params[a], t.params[b], t.points[a], t.points[b]);
+  return chord_bound(curve, t.params[a], t.params[b], t.points[a], t.points[b], tolerance);
 }
 
 // Moves a polyline's end vertex to `to` (a joint's shared point, off the curve by at most
@@ -49,7 +49,7 @@ void move_end(Tessellation<D>& t, const BSpline<D>& curve, bool last, const Vec<
   v = to;
   for (int k = 0; k < 64; ++k) {
     const std::size_t i = last ? t.points.size() - 2 : 0;
-    const double bound = segment_bound(t, curve, i);
+    const double bound = segment_bound(t, curve, i, tolerance);
     t.deviation_bounds[i] = bound;
     if (bound <= tolerance) return;
     const double m = 0.5 * (t.params[i] + t.params[i + 1]);
@@ -61,7 +61,7 @@ void move_end(Tessellation<D>& t, const BSpline<D>& curve, bool last, const Vec<
       if (f > i) ++f;
     // The half away from the moved vertex joins two curve points.
     const std::size_t inner = last ? i : i + 1;
-    t.deviation_bounds[inner] = segment_bound(t, curve, inner);
+    t.deviation_bounds[inner] = segment_bound(t, curve, inner, tolerance);
   }
 }
 

@@ -57,9 +57,11 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
 
 /// A certified upper bound on the distance from every point of `curve` over [a, b] (within
 /// its domain, a < b) to the segment [A, B], wherever A and B are (chord_deviation.hpp, on
-/// each Bézier piece the range crosses).
+/// each Bézier piece the range crosses; a piece's bound above `refine_above` is tightened by
+/// halving it, up to 4 times, as tessellate does).
 template <int D>
-double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B);
+double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A, const Vec<D>& B,
+                   double refine_above = 0.0);
 
 /// N* = (1/sqrt(8 tolerance)) * integral of sqrt(curvature) ds over the curve, the
 /// asymptotic minimum of segments for the chord tolerance (peers.md §4), by adaptive
