@@ -30,26 +30,14 @@
 #include "castel/curve_continuity.hpp"
 #include "castel/error.hpp"
 #include "castel/occt/model.hpp"
+#include "real_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path real_data_dir() {
-  if (const char* env = std::getenv("CASTEL_REAL_DATA"); env != nullptr && *env != '\0') return env;
-  return CASTEL_REAL_DATA_DEFAULT;
-}
-
-std::vector<fs::path> real_files() {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(real_data_dir(), ec)) {
-    const std::string ext = entry.path().extension().string();
-    if (ext == ".stp" || ext == ".igs") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using castel::bench::real_data_dir;
+using castel::bench::real_files;
 
 // OCCT's reading alone, with the setting read_model reads IGES with (B-splines whole, not
 // split at C0 knots: otherwise OCCT makes other edges than read_model's) and its default

@@ -33,16 +33,15 @@
 #include "castel/error.hpp"
 #include "castel/occt/bspline_conversion.hpp"
 #include "castel/occt/model.hpp"
+#include "real_files.hpp"
 #include "castel/tessellation.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path real_data_dir() {
-  if (const char* env = std::getenv("CASTEL_REAL_DATA"); env != nullptr && *env != '\0') return env;
-  return CASTEL_REAL_DATA_DEFAULT;
-}
+using castel::bench::real_data_dir;
+using castel::bench::real_files;
 
 struct Edge {
   castel::BSpline<3> curve;
@@ -53,13 +52,7 @@ struct Edge {
 // Every B-spline edge of every real file, read once.
 const std::vector<Edge>& edges() {
   static const std::vector<Edge> all = [] {
-    std::vector<fs::path> files;
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(real_data_dir(), ec)) {
-      const std::string ext = entry.path().extension().string();
-      if (ext == ".stp" || ext == ".igs") files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
+    const std::vector<fs::path> files = real_files();
     std::vector<Edge> out;
     for (const auto& f : files)
       for (auto& mc : castel::occt::read_model(f.string()).curves)

@@ -9,27 +9,19 @@
 #include "castel/bspline_decomposition.hpp"
 #include "castel/chord_deviation.hpp"
 #include "castel/nurbs_conics.hpp"
+#include "support.hpp"
 #include "support_bspline.hpp"
 
 using namespace castel;
 
 namespace {
 
-// The distance from p to the segment [a, b].
-template <int D>
-double to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
-  const Vec<D> ab = b - a;
-  const double l2 = dot(ab, ab);
-  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-  return distance(p, a + s * ab);
-}
-
 // The largest distance from the curve over [u0, u1] to [A, B], independently of the bound:
 // 400 samples, then golden-section search around the best one.
 template <int D>
 double true_deviation(const Bezier<D>& c, double u0, double u1, const Vec<D>& A, const Vec<D>& B) {
   const int n = 400;
-  const auto f = [&](double u) { return to_segment(c.evaluate(u), A, B); };
+  const auto f = [&](double u) { return test::distance_to_segment(c.evaluate(u), A, B); };
   int best = 0;
   double worst = 0;
   for (int i = 0; i <= n; ++i) {
@@ -108,7 +100,7 @@ BOOST_AUTO_TEST_CASE(never_below_the_truth_and_close_to_it_on_short_ranges) {
     const auto h = c.homogeneous();
     const auto part = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1);
     double hull = 0;
-    for (const auto& q : part) hull = std::max(hull, to_segment(Vec3{{q[0] / q[3], q[1] / q[3], q[2] / q[3]}}, A, B));
+    for (const auto& q : part) hull = std::max(hull, test::distance_to_segment(Vec3{{q[0] / q[3], q[1] / q[3], q[2] / q[3]}}, A, B));
     BOOST_TEST(bound <= hull * (1 + 1e-9) + 1e-13 * size, "trial " << trial);
     if (trial % 2 == 0 && p >= 2 && truth > 1e-9 * size) short_ratios.push_back(bound / truth);
   }

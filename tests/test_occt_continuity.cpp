@@ -23,6 +23,7 @@
 #include "castel/occt/bspline_conversion.hpp"
 #include "castel/occt/model.hpp"
 #include "support_files.hpp"
+#include "support_real_models.hpp"
 
 using namespace castel;
 
@@ -91,24 +92,8 @@ Counts analyse(const occt::Model& m) {
   return c;
 }
 
-struct RealFile {
-  std::string name;
-  occt::Model model;
-};
-
-// The real files, read once (OCCT's healing on, as castel reads by default), by name.
-const std::vector<RealFile>& real_models() {
-  static const std::vector<RealFile> files = [] {
-    std::vector<RealFile> out;
-    for (const auto& entry : std::filesystem::directory_iterator(castel::test::real_files_dir())) {
-      const std::string ext = entry.path().extension().string();
-      if (ext == ".stp" || ext == ".igs") out.push_back({entry.path().filename().string(), occt::read_model(entry.path().string())});
-    }
-    std::sort(out.begin(), out.end(), [](const RealFile& a, const RealFile& b) { return a.name < b.name; });
-    return out;
-  }();
-  return files;
-}
+using castel::test::real_models;
+using castel::test::RealFile;
 
 // The joint's two curve ends as LocalAnalysis takes them: OCCT curves and parameters.
 struct JointEnds {

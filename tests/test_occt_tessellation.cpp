@@ -33,16 +33,12 @@
 #include "castel/tessellation.hpp"
 #include "support.hpp"
 #include "support_files.hpp"
+#include "support_real_models.hpp"
 
 using namespace castel;
+using castel::test::distance_to_segment;
 
 namespace {
-
-TessellationOptions with_tolerance(double tol) {
-  TessellationOptions o;
-  o.tolerance = tol;
-  return o;
-}
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -57,14 +53,6 @@ bool same_bits(const Vec<D>& a, const Vec<D>& b) {
 // The true deviation of a chord, measured without the certificate: the largest distance from
 // the curve over [t0, t1] to the segment a b (the chord, not its line: a curve that runs past
 // an end of its chord deviates by how far it runs past).
-
-template <int D>
-double distance_to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
-  const Vec<D> v = b - a;
-  const double vv = dot(v, v);
-  const double s = vv > 0 ? std::clamp(dot(p - a, v) / vv, 0.0, 1.0) : 0.0;
-  return distance(p, a + s * v);
-}
 
 // Samples at 64 equal parameter steps, then golden-section maximisation on the two steps
 // around each of the two largest local maxima of the samples (40 iterations shrink the bracket
@@ -127,23 +115,8 @@ double quantile(std::vector<double> v, double q) {
 // ---------------------------------------------------------------------------------------
 // The real files' B-spline edges.
 
-struct RealFile {
-  std::string name;
-  occt::Model model;
-};
-
-const std::vector<RealFile>& real_models() {
-  static const std::vector<RealFile> files = [] {
-    std::vector<RealFile> out;
-    for (const auto& entry : std::filesystem::directory_iterator(castel::test::real_files_dir())) {
-      const std::string ext = entry.path().extension().string();
-      if (ext == ".stp" || ext == ".igs") out.push_back({entry.path().filename().string(), occt::read_model(entry.path().string())});
-    }
-    std::sort(out.begin(), out.end(), [](const RealFile& a, const RealFile& b) { return a.name < b.name; });
-    return out;
-  }();
-  return files;
-}
+using castel::test::real_models;
+using castel::test::RealFile;
 
 // The model curves of the 40 real files whose source is Geom_BSplineCurve, read by read_model
 // with its defaults (healing on; IGES B-splines whole): 7784. (Issue 7 counts 8315: another
@@ -376,7 +349,7 @@ Figures castel_on_real_edges(double rel_tol, std::size_t& remeasured) {
     const BSpline<3>& c = *e.curve;
     Tessellation<3> t;
     try {
-      t = tessellate(c, with_tolerance(tol));
+      t = tessellate(c, TessellationOptions(tol));
     } catch (const std::exception& ex) {
       BOOST_ERROR(*e.file << " edge " << e.edge << ": tessellate threw: " << ex.what());
       continue;
@@ -569,7 +542,7 @@ Checked<D> checked(const BSpline<D>& c, TessellationOptions options, const std::
 
 template <int D>
 Checked<D> checked(const BSpline<D>& c, double tol, const std::string& what) {
-  return checked(c, with_tolerance(tol), what);
+  return checked(c, TessellationOptions(tol), what);
 }
 
 template <int D>
@@ -781,13 +754,13 @@ BOOST_AUTO_TEST_CASE(degree_25) {
 BOOST_AUTO_TEST_CASE(bad_input) {
   const auto circle = nurbs_circle(Vec2{{0, 0}}, 1.0);
   for (const double tol : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-    const std::string msg = castel::test::error_message([&] { tessellate(circle, with_tolerance(tol)); });
+    const std::string msg = castel::test::error_message([&] { tessellate(circle, TessellationOptions(tol)); });
     BOOST_TEST(msg.find("tolerance") != std::string::npos, tol << ": " << msg);
     BOOST_TEST(msg != "no castel::Error");
   }
   // r = 1 at 1e-10 needs about 2 pi sqrt(1 / 8e-10) = 222144 chords; with the quadrant points
   // forced, 4 ceil((pi / 2) / (2 acos(1 - 1e-10))) = 222148.
-  TessellationOptions o = with_tolerance(1e-10);
+  TessellationOptions o = TessellationOptions(1e-10);
   o.max_points = 1000;
   const std::string msg = castel::test::error_message([&] { tessellate(circle, o); });
   BOOST_TEST(msg.find("max_points") != std::string::npos, msg);
@@ -801,13 +774,13 @@ BOOST_AUTO_TEST_CASE(bad_input) {
   const auto t = tessellate(circle, o);
   BOOST_TEST(t.params.size() - 1 >= 222148u);
   BOOST_TEST(t.params.size() - 1 <= 224370u);  // within 1% of the fewest (222531 measured)
-  TessellationOptions bad = with_tolerance(1e-3);
+  TessellationOptions bad = TessellationOptions(1e-3);
   bad.min_points = 10, bad.max_points = 5;
   BOOST_TEST(castel::test::error_message([&] { tessellate(circle, bad); }) != "no castel::Error");
-  TessellationOptions bad_length = with_tolerance(1e-3);
+  TessellationOptions bad_length = TessellationOptions(1e-3);
   bad_length.max_length = 0.0;
   BOOST_TEST(castel::test::error_message([&] { tessellate(circle, bad_length); }).find("max_length") != std::string::npos);
-  TessellationOptions bad_angle = with_tolerance(1e-3);
+  TessellationOptions bad_angle = TessellationOptions(1e-3);
   bad_angle.max_angle_deg = std::numeric_limits<double>::quiet_NaN();
   BOOST_TEST(castel::test::error_message([&] { tessellate(circle, bad_angle); }).find("max_angle") != std::string::npos);
 }

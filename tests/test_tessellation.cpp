@@ -17,14 +17,6 @@ using castel::test::error_message;
 
 namespace {
 
-template <int D>
-double to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
-  const Vec<D> ab = b - a;
-  const double l2 = dot(ab, ab);
-  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-  return distance(p, a + s * ab);
-}
-
 // The largest sampled distance from the curve to its polyline, segment by segment (200
 // samples each): a check of the certificate from outside it.
 template <int D>
@@ -32,7 +24,7 @@ double sampled_deviation(const BSpline<D>& c, const Tessellation<D>& t, std::siz
   double worst = 0;
   for (int k = 0; k <= 200; ++k) {
     const double u = t.params[i] + (t.params[i + 1] - t.params[i]) * k / 200.0;
-    worst = std::max(worst, to_segment(c.evaluate(u, Extrapolation::clamp), t.points[i], t.points[i + 1]));
+    worst = std::max(worst, test::distance_to_segment(c.evaluate(u, Extrapolation::clamp), t.points[i], t.points[i + 1]));
   }
   return worst;
 }

@@ -18,12 +18,6 @@ using castel::test::error_message;
 
 namespace {
 
-TessellationOptions options(double tolerance) {
-  TessellationOptions o;
-  o.tolerance = tolerance;
-  return o;
-}
-
 template <int D>
 bool same_bits(const Vec<D>& a, const Vec<D>& b) {
   return std::memcmp(a.c.data(), b.c.data(), sizeof(double) * D) == 0;
@@ -34,14 +28,7 @@ bool same_bits(const Vec<D>& a, const Vec<D>& b) {
 template <int D>
 double sampled_deviation(const BSpline<D>& c, double t0, double t1, const Vec<D>& a, const Vec<D>& b) {
   double worst = 0;
-  const Vec<D> ab = b - a;
-  const double len2 = dot(ab, ab);
-  for (int k = 0; k <= 400; ++k) {
-    const double t = t0 + (t1 - t0) * (k / 400.0);
-    const Vec<D> p = c.evaluate(t);
-    const double s = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    worst = std::max(worst, distance(p, a + s * ab));
-  }
+  for (int k = 0; k <= 400; ++k) worst = std::max(worst, test::distance_to_segment(c.evaluate(t0 + (t1 - t0) * (k / 400.0)), a, b));
   return worst;
 }
 
@@ -70,7 +57,7 @@ BSpline<2> tail(double dy) {
 
 BOOST_AUTO_TEST_CASE(curves_that_meet_share_their_joint_unchanged) {
   const BSpline<2> a = arc(), b = tail(0);
-  const TessellationOptions o = options(1e-3);
+  const TessellationOptions o = TessellationOptions(1e-3);
   const std::vector<ChainLink<2>> links{{&a, false}, {&b, false}};
   const auto w = tessellate_wire(links, false, o);
   const auto ta = tessellate(a, o), tb = tessellate(b, o);
@@ -93,7 +80,7 @@ BOOST_AUTO_TEST_CASE(curves_that_meet_share_their_joint_unchanged) {
 BOOST_AUTO_TEST_CASE(a_gap_below_the_tolerance_is_closed_at_its_midpoint) {
   const double tol = 1e-3, gap = 6e-4;
   const BSpline<2> a = arc(), b = tail(gap);
-  const TessellationOptions o = options(tol);
+  const TessellationOptions o = TessellationOptions(tol);
   const std::vector<ChainLink<2>> links{{&a, false}, {&b, false}};
   const auto w = tessellate_wire(links, false, o);
   const auto ta = tessellate(a, o), tb = tessellate(b, o);
@@ -123,7 +110,7 @@ BOOST_AUTO_TEST_CASE(a_gap_below_the_tolerance_is_closed_at_its_midpoint) {
 BOOST_AUTO_TEST_CASE(a_gap_above_the_tolerance_is_reported_and_kept) {
   const double tol = 1e-3, gap = 2.5e-3;
   const BSpline<2> a = arc(), b = tail(gap);
-  const TessellationOptions o = options(tol);
+  const TessellationOptions o = TessellationOptions(tol);
   const std::vector<ChainLink<2>> links{{&a, false}, {&b, false}};
   const auto w = tessellate_wire(links, false, o);
   const auto ta = tessellate(a, o), tb = tessellate(b, o);
@@ -142,7 +129,7 @@ BOOST_AUTO_TEST_CASE(a_gap_above_the_tolerance_is_reported_and_kept) {
 BOOST_AUTO_TEST_CASE(a_reversed_link_runs_from_its_end) {
   // The tail run backwards, then the arc backwards: the wire goes from (-1.5, 0.8) to (1, 0).
   const BSpline<2> a = arc(), b = tail(0);
-  const TessellationOptions o = options(1e-4);
+  const TessellationOptions o = TessellationOptions(1e-4);
   const std::vector<ChainLink<2>> links{{&b, true}, {&a, true}};
   const auto w = tessellate_wire(links, false, o);
   const auto tb = tessellate(b, o);
@@ -175,7 +162,7 @@ BOOST_AUTO_TEST_CASE(closed_wires_end_at_their_first_point) {
   auto [first, rest] = split(circle, d.first + d.length() / 3);
   auto [second, third] = split(rest, d.first + 2 * d.length() / 3);
   const BSpline<3> second_reversed = reverse(second);
-  const TessellationOptions o = options(1e-3);
+  const TessellationOptions o = TessellationOptions(1e-3);
   const std::vector<ChainLink<3>> links{{&first, false}, {&second_reversed, true}, {&third, false}};
   const auto w = tessellate_wire(links, true, o);
   BOOST_TEST(w.closed);
@@ -215,11 +202,11 @@ BOOST_AUTO_TEST_CASE(closed_wires_end_at_their_first_point) {
 
 BOOST_AUTO_TEST_CASE(bad_input) {
   const BSpline<2> a = arc();
-  const TessellationOptions o = options(1e-3);
+  const TessellationOptions o = TessellationOptions(1e-3);
   BOOST_TEST(error_message([&] { tessellate_wire<2>({}, false, o); }) == "links must hold at least one curve");
   BOOST_TEST(error_message([&] { tessellate_wire<2>({{&a, false}, {nullptr, false}}, false, o); }) ==
              "links[1].curve is null");
-  BOOST_TEST(error_message([&] { tessellate_wire<2>({{&a, false}}, false, options(0)); })
+  BOOST_TEST(error_message([&] { tessellate_wire<2>({{&a, false}}, false, TessellationOptions(0)); })
                  .rfind("links[0]: tolerance = 0 must be finite and > 0", 0) == 0u);
   BOOST_TEST(error_message([&] { join_tessellations<2>({{&a, false}}, {}, false, 1e-3); }) ==
              "forward holds 0 tessellations for 1 links");
