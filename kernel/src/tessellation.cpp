@@ -37,9 +37,9 @@ Vec<D> project(const Vec<D + 1>& h) {
   return p;
 }
 
-// C, C' and C'' with respect to the piece's own u, in plain double (placement only; the
-// certificate and the vertices do not use these): de Casteljau down to three homogeneous
-// points, their quadratic's derivatives, and the quotient rule.
+// C, C' and C'' with respect to the piece's own u, in plain double (for N*; the certificate
+// and the vertices do not use these): de Casteljau down to three homogeneous points, their
+// quadratic's derivatives, and the quotient rule.
 template <int D>
 std::array<Vec<D>, 3> piece_derivatives(const std::vector<Vec<D + 1>>& h, double u) {
   const std::size_t n = h.size() - 1;
@@ -83,42 +83,30 @@ double gauss5(const std::vector<Vec<D + 1>>& h, double a, double b) {
   return s * r;
 }
 
-// The integral of sqrt(k) ds over [a, b] of the piece, adaptively to `tol` (absolute), with
-// the breakpoints and the integral's running sum at each (for the inverse).
+// The integral of sqrt(k) ds over [a, b] of the piece, adaptively to `tol` (absolute):
+// 5-point Gauss–Legendre on halves until the halves agree with the whole.
 template <int D>
-void integrate(const std::vector<Vec<D + 1>>& h, double a, double b, double whole, double tol, int depth,
-               std::vector<std::pair<double, double>>& table) {
+double integrate(const std::vector<Vec<D + 1>>& h, double a, double b, double whole, double tol, int depth) {
   const double m = 0.5 * (a + b);
   const double left = gauss5<D>(h, a, m), right = gauss5<D>(h, m, b);
-  if (std::abs(left + right - whole) <= tol || depth >= 12) {
-    table.emplace_back(m, table.back().second + left);
-    table.emplace_back(b, table.back().second + right);
-    return;
-  }
-  integrate<D>(h, a, m, left, 0.5 * tol, depth + 1, table);
-  integrate<D>(h, m, b, right, 0.5 * tol, depth + 1, table);
+  if (std::abs(left + right - whole) <= tol || depth >= 12) return left + right;
+  return integrate<D>(h, a, m, left, 0.5 * tol, depth + 1) + integrate<D>(h, m, b, right, 0.5 * tol, depth + 1);
 }
 
-// The running integral of sqrt(k) ds over the pieces, in the B-spline's parameter: pairs
-// (t, S(t)), increasing in t, S from 0.
+// The integral of sqrt(k) ds over all the pieces, each to `relative` of its own, with an
+// absolute floor: a straight piece's integrand is rounding noise, which no subdivision would
+// settle (1e-7 sqrt(size) is below 1e-3 of a segment at any tolerance the rounding floor
+// allows).
 template <int D>
-std::vector<std::pair<double, double>> sqrt_curvature_table(const std::vector<Piece<D>>& pieces, double relative) {
-  std::vector<std::pair<double, double>> table{{pieces.front().first, 0.0}};
+double sqrt_curvature_integral(const std::vector<Piece<D>>& pieces, double relative) {
+  double total = 0;
   for (const auto& p : pieces) {
-    std::vector<std::pair<double, double>> local{{0.0, 0.0}};
-    const double whole = gauss5<D>(p.h, 0, 1);
-    // An absolute floor: a straight piece's integrand is rounding noise, which no
-    // subdivision would settle (1e-7 sqrt(size) is below 1e-3 of a segment at any tolerance
-    // the rounding floor allows).
     std::vector<Vec<D>> poles;
     for (const auto& h : p.h) poles.push_back(project<D>(h));
-    const double floor = 1e-7 * std::sqrt(bounding_box(poles).diagonal());
-    integrate<D>(p.h, 0, 1, whole, std::max({relative * whole, floor, 1e-300}), 0, local);
-    const double base = table.back().second;
-    for (std::size_t i = 1; i < local.size(); ++i)
-      table.emplace_back(p.first + local[i].first * (p.last - p.first), base + local[i].second);
+    const double whole = gauss5<D>(p.h, 0, 1), floor = 1e-7 * std::sqrt(bounding_box(poles).diagonal());
+    total += integrate<D>(p.h, 0, 1, whole, std::max({relative * whole, floor, 1e-300}), 0);
   }
-  return table;
+  return total;
 }
 
 template <int D>
@@ -431,7 +419,7 @@ template <int D>
 double optimal_segment_count(const BSpline<D>& curve, double tolerance) {
   check_positive("tolerance", tolerance);
   const auto pieces = pieces_of(curve);
-  return sqrt_curvature_table(pieces, 1e-8).back().second / std::sqrt(8 * tolerance);
+  return sqrt_curvature_integral(pieces, 1e-8) / std::sqrt(8 * tolerance);
 }
 
 template <int D>
