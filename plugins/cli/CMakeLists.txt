@@ -4,6 +4,7 @@
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)  # batch runs of analyze (Debian's libtbb-dev)
 
 file(GLOB CASTEL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT TARGET castel_occt)
@@ -14,7 +15,7 @@ if(NOT (TARGET castel_occt AND TARGET castel_cgal))
 endif()
 add_executable(castel ${CASTEL_CLI_SOURCES})
 target_link_libraries(castel PRIVATE castel::kernel castel::json CLI11::CLI11 fmt::fmt
-                      nlohmann_json::nlohmann_json castel_warnings)
+                      nlohmann_json::nlohmann_json TBB::tbb castel_warnings)
 # `analyze` with no FILE analyses the bundled sample.
 target_compile_definitions(castel PRIVATE CASTEL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/data/samples")
 if(TARGET castel_occt)

@@ -1,10 +1,19 @@
-// castel analyze [FILE...] [--preset occt|class-a] [--tol-pos X] [--tol-units U] [--tol-angle DEG]
-// [--tol-curv REL] [--format text|json] [--fail-on LEVEL] [--worst N] [--comb N]: the
-// continuity at every wire joint, interior knot and seam (document_continuity.hpp), worst first.
+// castel analyze [FILE|DIR...] [--preset occt|class-a] [--tol-pos X] [--tol-units U] [--tol-angle DEG]
+// [--tol-curv REL] [--format text|json|jsonl] [--fail-on LEVEL] [--worst N] [--comb N]
+// [--jobs N] [--shard K/N]: the continuity at every wire joint, interior knot and seam
+// (document_continuity.hpp), worst first. A batch of files runs in parallel (batch_run.hpp),
+// each STEP, IGES or BREP file in a child process (batch_child.hpp).
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,6 +24,9 @@
 #include "castel/curvature_comb.hpp"
 #include "castel/error.hpp"
 #include "castel/length_units.hpp"
+#include "batch_child.hpp"
+#include "batch_files.hpp"
+#include "batch_run.hpp"
 #include "commands.hpp"
 #include "document_continuity.hpp"
 #include "input.hpp"
@@ -33,6 +45,20 @@ struct AnalyzeOptions {
   std::optional<std::size_t> worst;
   int comb = 0;  // teeth per knot span; 0: no comb data
   InputOptions input;
+  std::size_t jobs = 0;  // 0: default_jobs()
+  std::optional<std::string> shard;
+  bool child = false;  // analyse one FILE for a batch run's parent and write its result only
+};
+
+// One file's result: its text, or its JSON object (json, jsonl), or why it could not be
+// analysed. A batch keeps them in the input order.
+struct FileResult {
+  std::string file;
+  std::string text;
+  nlohmann::json json;
+  bool below_fail_on = false;
+  std::string error;  // not empty: the file could not be analysed
+  std::string notes;  // a child's messages on stderr (OCCT's notes), relayed in order
 };
 
 // The presets (README's "Continuity analysis" gives the reasoning). occt:
@@ -190,13 +216,75 @@ std::string tolerance_line(const ContinuityTolerances& t, const AnalyzeOptions& 
                      t.position, units, given, t.angle_deg, 100 * t.curvature, t.derivative);
 }
 
+// The options of a child that analyses `file` as this run would, its result as one JSON
+// line (json, jsonl) or its text.
+std::vector<std::string> child_arguments(const std::string& file, const AnalyzeOptions& o) {
+  std::vector<std::string> a{"analyze", "--child", "--format", o.format == "text" ? "text" : "jsonl",
+                             "--preset", o.preset, "--tol-units", o.tol_units};
+  const auto add = [&](const char* name, const std::optional<double>& x) {
+    if (x) a.insert(a.end(), {name, fmt::format("{}", *x)});  // {} is the shortest exact form
+  };
+  add("--tol-pos", o.tol_pos);
+  add("--tol-angle", o.tol_angle_deg);
+  add("--tol-curv", o.tol_curv);
+  add("--tol-deriv", o.tol_deriv);
+  if (!o.fail_on.empty()) a.insert(a.end(), {"--fail-on", o.fail_on});
+  if (o.worst) a.insert(a.end(), {"--worst", std::to_string(*o.worst)});
+  if (o.comb > 0) a.insert(a.end(), {"--comb", std::to_string(o.comb)});
+  if (o.input.raw) a.emplace_back("--raw");
+  a.insert(a.end(), {"--", file});
+  return a;
+}
+
+// A child's outcome as the file's result: exit 0 or 1 (--fail-on) with its output, or an
+// error: its own message (exit 2), or the signal it died of.
+FileResult child_result(const std::string& file, const AnalyzeOptions& o, ChildOutcome c) {
+  FileResult r{file, "", nullptr, c.exit_code == 1, "", ""};
+  constexpr std::string_view error_prefix = "castel: error: ";
+  if (const auto at = c.err.rfind(error_prefix); c.exit_code == 2 && at != std::string::npos &&
+                                                 (at == 0 || c.err[at - 1] == '\n')) {
+    r.error = c.err.substr(at + error_prefix.size());
+    while (!r.error.empty() && r.error.back() == '\n') r.error.pop_back();
+    c.err.erase(at);
+  }
+  r.notes = std::move(c.err);
+  if (c.signal != 0)
+    r.error = "the reader died of " + describe_signal(c.signal) + "; the other files were analysed";
+  else if (c.exit_code != 0 && c.exit_code != 1 && r.error.empty())
+    r.error = fmt::format("the reader exited with code {}", c.exit_code);
+  if (!r.error.empty()) return r;
+  if (o.format == "text") {
+    r.text = std::move(c.out);
+  } else {
+    r.json = nlohmann::json::parse(c.out, nullptr, false);
+    if (r.json.is_discarded() || !r.json.is_object()) r.error = "the reader's output is not a JSON object";
+  }
+  return r;
+}
+
+// "FILE: what", whether or not the message names the file already.
+std::string error_line(const FileResult& r) {
+  return "castel: error: " + (r.error.rfind(r.file, 0) == 0 ? r.error : r.file + ": " + r.error) + "\n";
+}
+
+void write_all(int fd, const std::string& text) {
+  for (std::size_t at = 0; at < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + at, text.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error("--child: cannot write the result");
+    at += static_cast<std::size_t>(n);
+  }
+}
+
 }  // namespace
 
 Action add_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* sub = app.add_subcommand(
       "analyze", "Continuity (C0..C3, G0..G3, with measured values) at every wire joint, interior knot and seam");
-  sub->add_option("FILE", o->files, "curve documents (.json), STEP, IGES or BREP files (default: the bundled sample)");
+  sub->add_option("FILE", o->files,
+                  "curve documents (.json), STEP, IGES or BREP files, or directories of them (searched recursively; "
+                  "default: the bundled sample)");
   sub->add_option("--preset", o->preset,
                   "tolerances: occt (LocalAnalysis's defaults: 0.001 mm, 0.0573 deg, 1%) or class-a (0.001 mm, "
                   "0.01 deg, 0.5%)")
@@ -214,34 +302,52 @@ Action add_analyze(CLI::App& app) {
   sub->add_option("--tol-deriv", o->tol_deriv,
                   "relative tolerance on the derivatives D1..D3 for C1..C3 (occt: 0.001, class-a: 0.0001)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--format", o->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
-  sub->add_option("--fail-on", o->fail_on, "exit 1 when any place is below this level: G0, G1, G2 or G3")
+  sub->add_option("--format", o->format,
+                  "text (default), json, or jsonl (one JSON object per file and line, as each completes)")
+      ->check(CLI::IsMember({"text", "json", "jsonl"}));
+  sub->add_option("--fail-on", o->fail_on, "exit 1 when any place of any file is below this level: G0, G1, G2 or G3")
       ->check(CLI::IsMember({"G0", "G1", "G2", "G3"}));
   sub->add_option("--worst", o->worst, "text: list only the N worst places and wires of each file (0: the summaries only)");
   sub->add_option("--comb", o->comb,
-                  "json: add each curve's curvature comb, N+1 teeth per knot span, at one scale per file")
+                  "json, jsonl: add each curve's curvature comb, N+1 teeth per knot span, at one scale per file")
       ->check(CLI::Range(1, 10000));
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
+  sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--shard", o->shard,
+                  "K/N: analyse shard K of N (1 <= K <= N): of the sorted, de-duplicated files, those whose index i "
+                  "(from 0) has i % N == K - 1; the N shards together take every file once");
+  // For the batch run's children; CASTEL_TEST_CHILD_ABORT=1 (or =a file's base name), a test
+  // hook, makes such a child abort as a crashing reader would.
+  sub->add_flag("--child", o->child, "analyse one FILE for a batch run, in a child process")->group("");
   sub->footer(
       "Examples:\n"
       "  castel analyze part.stp --preset class-a --fail-on G2\n"
       "  castel analyze hull.igs --tol-pos 0.01 --worst 20\n"
-      "  castel analyze profile.json --format json --comb 16 > profile.analysis.json");
+      "  castel analyze profile.json --format json --comb 16 > profile.analysis.json\n"
+      "  castel analyze parts/ --format jsonl --jobs 8 --shard 3/10 > parts.3.jsonl\n"
+      "\n"
+      "Many files run in parallel, each STEP, IGES or BREP file in a child process, so that a crash\n"
+      "of OCCT's reader costs that file only; results print in the input order; a progress bar\n"
+      "shows on stderr when it is a terminal. Exit codes: 0 every file analysed and no place below\n"
+      "--fail-on; 1 a place is below --fail-on; 2 a file could not be analysed (each reported on\n"
+      "stderr; the others are analysed and printed) or the arguments are wrong.");
   return [o]() {
-    if (o->comb > 0 && o->format != "json") throw Error("--comb: the comb data is JSON; add --format json");
-    std::vector<std::string> files = o->files;
+    if (o->comb > 0 && o->format == "text") throw Error("--comb: the comb data is JSON; add --format json or jsonl");
+    std::vector<std::string> files = expand_directories(o->files);
     if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/carbody.json");
+    if (o->shard) files = take_shard(std::move(files), parse_shard(*o->shard));
+    if (o->child && files.size() != 1) throw Error("--child: a child analyses exactly one FILE");
     const int required = o->fail_on.empty() ? -1 : o->fail_on[1] - '0';
-    bool failed = false;
-    std::string text;
-    nlohmann::json out_files = nlohmann::json::array();
-    for (const auto& f : files) {
+    // One file in this process: its text or its JSON object, and whether it is below --fail-on.
+    const auto analyse_here = [&](const std::string& f) {
+      FileResult r;
+      r.file = f;
       const Document doc = read_input(f, o->input);
       const std::string units = std::visit([](const auto& d) { return d.units; }, doc);
       ContinuityTolerances tol = tolerances(*o);
       tol.position = position_in_document_units(tol.position, o->tol_units, units, f);
       const DocumentContinuity a = std::visit([&](const auto& d) { return document_continuity(d, tol); }, doc);
-      for (const auto& p : a.places) failed = failed || p.joint.G < required;
+      for (const auto& p : a.places) r.below_fail_on = r.below_fail_on || p.joint.G < required;
       std::vector<std::size_t> order(a.places.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::stable_sort(order.begin(), order.end(),
@@ -254,7 +360,7 @@ Action add_analyze(CLI::App& app) {
         return px && (!py || worse(a.places[*px], a.places[*py]));
       });
       const Counts all = counts(a, order);
-      if (o->format == "json") {
+      if (o->format != "text") {
         // DESIGN.md: joints, worst first; every curve in the file's order with its knots and seam.
         nlohmann::json joints = nlohmann::json::array(), curves = nlohmann::json::array(),
                        wire_list = nlohmann::json::array();
@@ -292,8 +398,9 @@ Action add_analyze(CLI::App& app) {
           file["comb_scale"] = combs["scale"];
           for (std::size_t c = 0; c < a.names.size(); ++c) file["curves"][c]["comb"] = std::move(combs["curves"][c]);
         }
-        out_files.push_back(std::move(file));
+        r.json = std::move(file);
       } else {
+        std::string& text = r.text;
         const std::size_t shown = std::min(order.size(), o->worst.value_or(order.size()));
         text += fmt::format("{}: {} ({}, {}, {}): {}\n", f, plural(order.size(), "place"),
                             plural(static_cast<std::size_t>(all.joints), "joint"),
@@ -309,12 +416,58 @@ Action add_analyze(CLI::App& app) {
         if (shown_wires > 0 && shown_wires < wires.size())
           text += fmt::format("  ... and {} better wires\n", wires.size() - shown_wires);
       }
+      return r;
+    };
+    if (o->child) {
+      const int result_fd = reserve_stdout_for_result();
+      if (const char* hook = std::getenv("CASTEL_TEST_CHILD_ABORT");
+          hook && (std::string(hook) == "1" || std::filesystem::path(files[0]).filename() == hook))
+        std::abort();
+      const FileResult r = analyse_here(files[0]);
+      write_all(result_fd, o->format == "text" ? r.text : r.json.dump() + "\n");
+      return r.below_fail_on ? 1 : 0;
     }
-    if (o->format == "json")
+    // A single file is analysed here, its errors thrown; in a batch, a file's error is its result.
+    const bool batch = files.size() > 1;
+    std::vector<FileResult> results(files.size());  // every file's result, in the input order
+    const auto analyse = [&](std::size_t i) {
+      if (!batch) {
+        results[i] = analyse_here(files[i]);
+        return;
+      }
+      try {
+        results[i] = is_occt_file(files[i]) ? child_result(files[i], *o, run_self(child_arguments(files[i], *o)))
+                                            : analyse_here(files[i]);
+      } catch (const std::bad_alloc&) {
+        results[i] = FileResult{files[i], "", nullptr, false, "out of memory", ""};
+      } catch (const std::exception& e) {
+        results[i] = FileResult{files[i], "", nullptr, false, e.what(), ""};
+      }
+    };
+    bool failed = false, unreadable = false;
+    const auto emit = [&](std::size_t i) {
+      const FileResult& r = results[i];
+      std::cerr << r.notes;
+      if (!r.error.empty()) std::cerr << error_line(r);
+      unreadable = unreadable || !r.error.empty();
+      failed = failed || r.below_fail_on;
+      if (!r.error.empty()) return;
+      if (o->format == "text") write_output("", r.text);
+      if (o->format == "jsonl") write_output("", r.json.dump() + "\n");
+    };
+    if (batch) {
+      run_in_order(files, o->jobs > 0 ? o->jobs : default_jobs(), analyse, emit);
+    } else if (!files.empty()) {  // an empty shard prints nothing
+      analyse(0);
+      emit(0);
+    }
+    if (o->format == "json") {
+      nlohmann::json out_files = nlohmann::json::array();
+      for (const auto& r : results)
+        if (r.error.empty()) out_files.push_back(r.json);
       write_output("", nlohmann::json{{"files", std::move(out_files)}}.dump(2) + "\n");
-    else
-      write_output("", text);
-    return failed ? 1 : 0;
+    }
+    return unreadable ? 2 : failed ? 1 : 0;
   };
 }
 

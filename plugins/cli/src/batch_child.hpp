@@ -1,0 +1,29 @@
+// One file of a batch analysed in a child process: castel runs itself (/proc/self/exe) so
+// that a crash of OCCT's reader, which is neither thread-safe nor proof against every
+// broken file, costs that file only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace castel::cli {
+
+struct ChildOutcome {
+  int exit_code = -1;  // the child's exit status, or -1 when it died of a signal
+  int signal = 0;      // the signal it died of, 0 when it exited
+  std::string out, err;
+};
+
+/// Runs this executable with `arguments` (argv[1]...), its standard input /dev/null, and
+/// returns its exit and everything it wrote to stdout and stderr. A failure to start it is
+/// a castel::Error.
+ChildOutcome run_self(const std::vector<std::string>& arguments);
+
+/// "signal 11 (SIGSEGV)".
+std::string describe_signal(int signal);
+
+/// In a child: sends everything later written to stdout (by castel or by a library) to
+/// stderr and returns a descriptor to the original stdout, for the result only.
+int reserve_stdout_for_result();
+
+}  // namespace castel::cli
