@@ -853,3 +853,249 @@ BOOST_AUTO_TEST_CASE(tessellate_real_files, *boost::unit_test::precondition(cast
   }
 }
 #endif
+
+// Batch runs of analyze: many files in parallel, STEP, IGES and BREP files each in a child
+// process, the results in the input order, a bad file reported and the others analysed.
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+
+namespace {
+
+const std::string samples_dir = CASTEL_SOURCE_DIR "/data/samples/";
+
+// Lines of a --format jsonl output, each parsed (a line that is not one JSON object fails).
+std::vector<nlohmann::json> jsonl_objects(const std::string& out) {
+  std::vector<nlohmann::json> objects;
+  std::size_t at = 0;
+  while (at < out.size()) {
+    const auto end = out.find('\n', at);
+    BOOST_REQUIRE_MESSAGE(end != std::string::npos, "the last line has no newline");
+    const auto j = nlohmann::json::parse(out.substr(at, end - at), nullptr, false);
+    BOOST_TEST_REQUIRE(j.is_object(), out.substr(at, end - at));
+    objects.push_back(j);
+    at = end + 1;
+  }
+  return objects;
+}
+
+std::vector<std::string> files_of(const std::vector<nlohmann::json>& objects) {
+  std::vector<std::string> files;
+  for (const auto& j : objects) files.push_back(j["file"].get<std::string>());
+  return files;
+}
+
+std::string joined(const std::vector<std::string>& files) {
+  std::string s;
+  for (const auto& f : files) s += " " + f;
+  return s;
+}
+
+// 4096 random bytes named .stp (a fixed seed).
+std::string random_step_file() {
+  std::mt19937 random(20240611);
+  std::string bytes(4096, '\0');
+  for (auto& b : bytes) b = static_cast<char>(random() & 0xff);
+  return write_tmp("random_bytes.stp", bytes);
+}
+
+// The good files of the batch tests: the samples in all three formats and, where present,
+// small real files from other CAD systems.
+std::vector<std::string> good_batch_files() {
+#if CASTEL_TEST_WITH_OCCT
+  std::vector<std::string> files{samples_dir + "carbody.stp", samples_dir + "lecture.json",
+                                 samples_dir + "carbody.igs", samples_dir + "carbody.json"};
+  if (castel::test::have_real_files()(0))
+    for (const char* f : {"single_bspline_curve.igs", "rhino_free_curves.igs", "fuselage.stp", "splinecage.stp"})
+      files.push_back(castel::test::real_file(f));
+#else
+  std::vector<std::string> files{samples_dir + "lecture.json", samples_dir + "carbody.json"};
+#endif
+  return files;
+}
+
+}  // namespace
+
+#if CASTEL_TEST_WITH_OCCT
+// The samples, a file of random bytes, every real file (their directory as one argument,
+// where present) and a missing file: exit 2, the two bad ones reported, the others in order.
+BOOST_AUTO_TEST_CASE(analyze_batch_reports_bad_files_and_analyses_the_others) {
+  std::vector<std::string> files{samples_dir + "carbody.stp", samples_dir + "lecture.json",
+                                 samples_dir + "carbody.igs", samples_dir + "carbody.json"};
+  const std::string bad = random_step_file(), missing = std::string(CASTEL_TEST_TMP) + "/no_such_file.stp";
+  std::vector<std::string> args = files;
+  args.insert(args.begin() + 1, bad);
+  if (castel::test::have_real_files()(0)) {
+    args.push_back(castel::test::real_files_dir().string());
+    std::vector<std::string> real;
+    for (const auto& e : std::filesystem::directory_iterator(castel::test::real_files_dir()))
+      if (e.path().extension() != ".md") real.push_back(e.path().string());
+    std::sort(real.begin(), real.end());
+    files.insert(files.end(), real.begin(), real.end());
+  }
+  args.push_back(missing);
+  const Run r = cli("analyze --format jsonl --jobs 2" + joined(args));
+  BOOST_TEST(r.code == 2, r.err);
+  const auto objects = jsonl_objects(r.out);
+  BOOST_TEST(files_of(objects) == files, boost::test_tools::per_element());
+  // The car body in all three formats: the same joints (data/samples/README.md: 4 G0 joints).
+  BOOST_TEST(objects[0]["counts"] == objects[3]["counts"]);
+  BOOST_TEST(objects[2]["counts"] == objects[3]["counts"]);
+  BOOST_TEST(r.err.find("castel: error: " + bad + ": ") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("castel: error: " + missing + ": no such file\n") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("castel: error:", r.err.find(missing) + 1) == std::string::npos, r.err);  // two errors only
+  // Text: every good file's summary, in order.
+  files.resize(4);
+  args = {files[0], bad, files[1], files[2], files[3], missing};
+  const Run t = cli("analyze --worst 0" + joined(args));
+  BOOST_TEST(t.code == 2, t.err);
+  std::size_t at = 0;
+  for (const auto& f : files) {
+    const auto found = t.out.find(f + ": ", at);
+    BOOST_TEST(found != std::string::npos, f);
+    at = found == std::string::npos ? at : found + 1;
+  }
+  BOOST_TEST(t.out.find(bad) == std::string::npos);
+}
+#endif
+
+// The exit codes: 1 when a place of any file is below --fail-on, 2 (before 1) when a file
+// could not be analysed.
+BOOST_AUTO_TEST_CASE(analyze_batch_exit_codes) {
+  const std::string lecture = samples_dir + "lecture.json", carbody = samples_dir + "carbody.json";
+  BOOST_TEST(cli("analyze " + lecture + " " + carbody + " --worst 0").code == 0);
+  const Run g3 = cli("analyze " + lecture + " " + carbody + " --worst 0 --fail-on G1");
+  BOOST_TEST(g3.code == 1, g3.err);  // the car body has G0 joints (data/samples/README.md)
+  const Run missing = cli("analyze " + lecture + " " + carbody + " /nonexistent/x.json --worst 0 --fail-on G1");
+  BOOST_TEST(missing.code == 2);
+  BOOST_TEST(missing.err.find("castel: error: /nonexistent/x.json: ") != std::string::npos, missing.err);
+  BOOST_TEST(missing.out.find(carbody + ": ") != std::string::npos);
+  for (const char* shard : {"0/3", "4/3", "1/0", "a/b", "2", "1/3x"}) {
+    const Run s = cli("analyze " + lecture + " --shard " + shard);
+    BOOST_TEST(s.code == 2, shard);
+    BOOST_TEST(s.err.rfind(std::string("castel: error: --shard: '") + shard + "'", 0) == 0u, s.err);
+  }
+  BOOST_TEST(cli("analyze " + lecture + " --jobs 0").code == 2);
+  const Run help = cli("analyze --help");
+  BOOST_TEST(help.out.find("i % N == K - 1") != std::string::npos, help.out);
+  BOOST_TEST(help.out.find("Exit codes: 0") != std::string::npos, help.out);
+}
+
+// --shard 1/3, 2/3, 3/3 take every file of the sorted, de-duplicated list exactly once.
+BOOST_AUTO_TEST_CASE(analyze_shards_cover_every_file_once) {
+  std::vector<std::string> files = good_batch_files();
+  files.push_back(samples_dir + "families.json");
+  std::vector<std::string> args = files;
+  args.push_back(files[1]);  // a duplicate
+  std::vector<std::string> taken;
+  for (const char* shard : {"1/3", "2/3", "3/3"}) {
+    const Run r = cli("analyze --format jsonl --shard " + std::string(shard) + joined(args));
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    const auto mine = files_of(jsonl_objects(r.out));
+    BOOST_TEST(std::is_sorted(mine.begin(), mine.end()), shard);
+    BOOST_TEST(mine.size() >= files.size() / 3, shard);
+    BOOST_TEST(mine.size() <= files.size() / 3 + 1, shard);
+    taken.insert(taken.end(), mine.begin(), mine.end());
+  }
+  std::sort(taken.begin(), taken.end());
+  std::sort(files.begin(), files.end());
+  BOOST_TEST(taken == files, boost::test_tools::per_element());
+  // More shards than files: an empty shard is no error.
+  const Run empty = cli("analyze --format jsonl --shard 5/5 " + files[0] + " " + files[1]);
+  BOOST_TEST(empty.code == 0, empty.err);
+  BOOST_TEST(empty.out.empty());
+}
+
+// jsonl: one JSON object per line, the objects of --format json's "files", in the same order.
+BOOST_AUTO_TEST_CASE(analyze_jsonl_is_one_object_per_line) {
+  const std::vector<std::string> files = good_batch_files();
+  const Run l = cli("analyze --format jsonl --comb 2" + joined(files));
+  BOOST_TEST_REQUIRE(l.code == 0, l.err);
+  const auto objects = jsonl_objects(l.out);
+  BOOST_TEST(std::count(l.out.begin(), l.out.end(), '\n') == static_cast<long>(files.size()));
+  const Run j = cli("analyze --format json --comb 2" + joined(files));
+  BOOST_TEST_REQUIRE(j.code == 0, j.err);
+  const auto doc = nlohmann::json::parse(j.out);
+  BOOST_TEST_REQUIRE(doc["files"].size() == objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) BOOST_TEST(doc["files"][i] == objects[i], files[i]);
+  BOOST_TEST(objects[0]["curves"][0].contains("comb"));  // the child got --comb
+  // One file alone is analysed in this process: the same object.
+  const Run one = cli("analyze --format jsonl --comb 2 " + files[0]);
+  BOOST_TEST_REQUIRE(one.code == 0, one.err);
+  BOOST_TEST(jsonl_objects(one.out) == std::vector<nlohmann::json>{objects[0]});
+}
+
+// A directory expands to the files castel reads inside it, recursively, sorted.
+BOOST_AUTO_TEST_CASE(analyze_a_directory) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(CASTEL_TEST_TMP) / "batch_dir";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "b_sub");
+  fs::copy_file(samples_dir + "lecture.json", dir / "c.json");
+  fs::copy_file(samples_dir + "carbody.json", dir / "a.json");
+  write_tmp("batch_dir/notes.txt", "not a curve file\n");
+#if CASTEL_TEST_WITH_OCCT
+  fs::copy_file(samples_dir + "carbody.stp", dir / "b_sub" / "a.STP");
+  const std::vector<std::string> expected{(dir / "a.json").string(), (dir / "b_sub" / "a.STP").string(),
+                                          (dir / "c.json").string()};
+#else
+  const std::vector<std::string> expected{(dir / "a.json").string(), (dir / "c.json").string()};
+#endif
+  const Run r = cli("analyze --format jsonl " + dir.string());
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  BOOST_TEST(files_of(jsonl_objects(r.out)) == expected, boost::test_tools::per_element());
+  fs::create_directories(dir / "empty");
+  const Run e = cli("analyze " + (dir / "empty").string());
+  BOOST_TEST(e.code == 2);
+  BOOST_TEST(e.err == "castel: error: " + (dir / "empty").string() +
+                          ": a directory without any .stp .step .igs .iges .brep or .json file\n");
+}
+
+// --jobs 1 and --jobs 2 print the same, in the input order.
+BOOST_AUTO_TEST_CASE(analyze_jobs_do_not_change_the_output) {
+  const std::vector<std::string> files = good_batch_files();
+  for (const char* format : {"text", "jsonl", "json"}) {
+    const Run one = cli(std::string("analyze --format ") + format + " --jobs 1" + joined(files));
+    const Run two = cli(std::string("analyze --format ") + format + " --jobs 2" + joined(files));
+    BOOST_TEST(one.code == 0, one.err);
+    BOOST_TEST(two.code == 0, two.err);
+    BOOST_TEST(one.out == two.out, format);
+    BOOST_TEST(!one.out.empty());
+  }
+}
+
+namespace {
+
+// cli() with one environment variable set (popen's shell inherits it).
+Run cli_with(const std::string& args, const char* name, const char* value) {
+  ::setenv(name, value, 1);
+  const Run r = cli(args);
+  ::unsetenv(name);
+  return r;
+}
+
+}  // namespace
+
+// A child that dies of a signal (the test hook CASTEL_TEST_CHILD_ABORT makes the child of
+// that file abort, as a crashing reader would) is that file's error; the batch goes on.
+BOOST_AUTO_TEST_CASE(analyze_batch_survives_a_crashing_reader) {
+  const std::string stp = samples_dir + "carbody.stp", igs = samples_dir + "carbody.igs",
+                    json = samples_dir + "lecture.json";
+  const Run r = cli_with("analyze --format jsonl " + stp + " " + json + " " + igs, "CASTEL_TEST_CHILD_ABORT", "carbody.stp");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("castel: error: " + stp + ": the reader died of signal 6 (SIGABRT); the other files were analysed\n") !=
+                 std::string::npos,
+             r.err);
+  const std::vector<std::string> rest{json, igs};
+#if CASTEL_TEST_WITH_OCCT
+  BOOST_TEST(files_of(jsonl_objects(r.out)) == rest, boost::test_tools::per_element());
+#else
+  BOOST_TEST(files_of(jsonl_objects(r.out)) == std::vector<std::string>{json});
+#endif
+  // The hook is honoured by the children only: a single file is read in this process.
+  const Run alone = cli_with("analyze --format jsonl " + json, "CASTEL_TEST_CHILD_ABORT", "1");
+  BOOST_TEST(alone.code == 0, alone.err);
+  const Run all = cli_with("analyze --format jsonl " + stp + " " + json + " " + igs, "CASTEL_TEST_CHILD_ABORT", "1");
+  BOOST_TEST(all.code == 2);
+  BOOST_TEST(files_of(jsonl_objects(all.out)) == std::vector<std::string>{json});
+}

@@ -3,6 +3,7 @@
 // [--jobs N] [--shard K/N]: the continuity at every wire joint, interior knot and seam
 // (document_continuity.hpp), worst first. A batch of files runs in parallel (batch_run.hpp),
 // each STEP, IGES or BREP file in a child process (batch_child.hpp).
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -421,8 +422,11 @@ Action add_analyze(CLI::App& app) {
     if (o->child) {
       const int result_fd = reserve_stdout_for_result();
       if (const char* hook = std::getenv("CASTEL_TEST_CHILD_ABORT");
-          hook && (std::string(hook) == "1" || std::filesystem::path(files[0]).filename() == hook))
+          hook && (std::string(hook) == "1" || std::filesystem::path(files[0]).filename() == hook)) {
+        const rlimit no_core{0, 0};
+        ::setrlimit(RLIMIT_CORE, &no_core);  // a test: no core file
         std::abort();
+      }
       const FileResult r = analyse_here(files[0]);
       write_all(result_fd, o->format == "text" ? r.text : r.json.dump() + "\n");
       return r.below_fail_on ? 1 : 0;
