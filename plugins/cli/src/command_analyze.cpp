@@ -333,7 +333,7 @@ Action add_analyze(CLI::App& app) {
       "--fail-on; 1 a place is below --fail-on; 2 a file could not be analysed (each reported on\n"
       "stderr; the others are analysed and printed) or the arguments are wrong.");
   return [o]() {
-    if (o->comb > 0 && o->format == "text") throw Error("--comb: the comb data is JSON; add --format json or jsonl");
+    if (o->comb > 0 && o->format == "text") throw Error("--comb: the comb data is JSON; add --format json");
     std::vector<std::string> files = expand_directories(o->files);
     if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/carbody.json");
     if (o->shard) files = take_shard(std::move(files), parse_shard(*o->shard));
