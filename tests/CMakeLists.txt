@@ -38,7 +38,7 @@ foreach(src ${CASTEL_TEST_SOURCES})
   if(name MATCHES "^test_occt_" AND NOT TARGET castel_occt)
     continue()  # CASTEL_WITH_OCCT is off
   endif()
-  if(name STREQUAL "test_cli" AND NOT TARGET castel)
+  if((name STREQUAL "test_cli" OR name STREQUAL "test_html_report") AND NOT TARGET castel)
     continue()  # CASTEL_BUILD_CLI is off
   endif()
   add_executable(${name} ${src})
@@ -67,6 +67,16 @@ if(TARGET test_samples)
   else()
     target_compile_definitions(test_samples PRIVATE CASTEL_TEST_WITH_OCCT=0)
   endif()
+endif()
+
+# The HTML report's test builds the page with the command-line tool's sources.
+if(TARGET test_html_report)
+  find_package(fmt REQUIRED)
+  target_sources(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/html_report.cpp
+                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/svg_drawing.cpp
+                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp)
+  target_include_directories(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
+  target_link_libraries(test_html_report PRIVATE fmt::fmt)
 endif()
 
 # The command-line tests run the castel binary itself.

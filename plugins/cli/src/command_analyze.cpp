@@ -17,6 +17,7 @@
 #include "castel/length_units.hpp"
 #include "commands.hpp"
 #include "document_continuity.hpp"
+#include "html_report.hpp"
 #include "input.hpp"
 
 namespace castel::cli {
@@ -32,6 +33,7 @@ struct AnalyzeOptions {
   std::string fail_on;  // "", G0..G3
   std::optional<std::size_t> worst;
   int comb = 0;  // teeth per knot span; 0: no comb data
+  std::string html;  // --html OUT: also the HTML report (html_report.hpp)
   InputOptions input;
 };
 
@@ -221,6 +223,9 @@ Action add_analyze(CLI::App& app) {
   sub->add_option("--comb", o->comb,
                   "json: add each curve's curvature comb, N+1 teeth per knot span, at one scale per file")
       ->check(CLI::Range(1, 10000));
+  sub->add_option("--html", o->html,
+                  "also write a self-contained HTML page: every curve with its curvature comb, the places coloured "
+                  "by the G they reach, the table worst first");
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
   sub->footer(
       "Examples:\n"
@@ -235,6 +240,7 @@ Action add_analyze(CLI::App& app) {
     bool failed = false;
     std::string text;
     nlohmann::json out_files = nlohmann::json::array();
+    std::vector<AnalysedFile> report;
     for (const auto& f : files) {
       const Document doc = read_input(f, o->input);
       const std::string units = std::visit([](const auto& d) { return d.units; }, doc);
@@ -242,6 +248,7 @@ Action add_analyze(CLI::App& app) {
       tol.position = position_in_document_units(tol.position, o->tol_units, units, f);
       const DocumentContinuity a = std::visit([&](const auto& d) { return document_continuity(d, tol); }, doc);
       for (const auto& p : a.places) failed = failed || p.joint.G < required;
+      if (!o->html.empty()) report.push_back({f, doc, tol, a});
       std::vector<std::size_t> order(a.places.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::stable_sort(order.begin(), order.end(),
@@ -310,6 +317,7 @@ Action add_analyze(CLI::App& app) {
           text += fmt::format("  ... and {} better wires\n", wires.size() - shown_wires);
       }
     }
+    if (!o->html.empty()) write_output(o->html, html_report(report, {.title = "castel analyze", .preset = o->preset}));
     if (o->format == "json")
       write_output("", nlohmann::json{{"files", std::move(out_files)}}.dump(2) + "\n");
     else

@@ -10,9 +10,7 @@
 
 namespace castel::cli {
 
-namespace {
-
-std::string escaped(const std::string& text) {
+std::string xml_escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
@@ -25,6 +23,10 @@ std::string escaped(const std::string& text) {
   }
   return out;
 }
+
+namespace {
+
+std::string escaped(const std::string& text) { return xml_escaped(text); }
 
 // Ten digits: far below a page pixel at any zoom a viewer offers, and half the size of 17.
 std::string number(double x) { return fmt::format("{:.10g}", x); }
@@ -97,6 +99,9 @@ std::string svg_drawing(const Drawing& drawing, const SvgOptions& o) {
   for (const auto& l : drawing.polylines)
     for (const auto& p : l.points) extend(p);
   for (const auto& m : drawing.marks) extend(m.at);
+  for (const auto& s : drawing.segments)
+    for (const auto& ab : s.segments) extend(ab[0]), extend(ab[1]);
+  for (const auto& l : drawing.labels) extend(l.at);
   if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;  // nothing to draw
   double extent = std::max(x1 - x0, y1 - y0);
   if (!(extent > 0)) extent = std::max(1.0, std::max(std::fabs(x0), std::fabs(y0)));  // a single point
@@ -105,8 +110,9 @@ std::string svg_drawing(const Drawing& drawing, const SvgOptions& o) {
   const double scale = std::min(o.max_width_px / w, o.max_height_px / h);  // page pixels per model unit
   const double radius = o.mark_px / scale;
   std::string out = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"{} {} {} {}\">\n",
-      number(w * scale), number(h * scale), number(x0 - margin), number(-(y1 + margin)), number(w), number(h));
+      "<svg{} width=\"{}\" height=\"{}\" viewBox=\"{} {} {} {}\">\n",
+      o.standalone ? " xmlns=\"http://www.w3.org/2000/svg\"" : "", number(w * scale), number(h * scale),
+      number(x0 - margin), number(-(y1 + margin)), number(w), number(h));
   if (!drawing.title.empty()) out += "<title>" + escaped(drawing.title) + "</title>\n";
   out += fmt::format(
       "<style>\n"
@@ -115,9 +121,21 @@ std::string svg_drawing(const Drawing& drawing, const SvgOptions& o) {
       ".wire {{ stroke: #2e7d32; }}\n"
       "circle.vertex {{ fill: #1f5fa8; }}\n"
       "circle.forced {{ fill: #c62828; }}\n"
-      "circle.gap {{ fill: none; stroke: #ef6c00; stroke-width: {}px; }}\n"
-      "{}</style>\n",
-      number(o.stroke_px), number(o.stroke_px), o.css);
+      "circle.gap {{ fill: none; stroke: #ef6c00; stroke-width: {}px; }}\n",
+      number(o.stroke_px), number(o.stroke_px));
+  // Only page sizes in the style sheet: inline in HTML, every <svg>'s style sheet applies to
+  // the whole page. Sizes in model units (a label's) are attributes.
+  if (!drawing.segments.empty()) out += "path { fill: none; stroke-width: 1px; }\n";
+  if (!drawing.labels.empty())
+    out += "text { font-family: sans-serif; fill: #263238; stroke: #ffffff; paint-order: stroke; "
+           "stroke-linejoin: round; }\n";
+  out += o.css + "</style>\n";
+  for (const auto& s : drawing.segments) {
+    out += "<path class=\"" + escaped(s.style) + "\" vector-effect=\"non-scaling-stroke\" d=\"";
+    for (std::size_t i = 0; i < s.segments.size(); ++i)
+      out += (i > 0 ? " M" : "M") + page(s.segments[i][0]) + " L" + page(s.segments[i][1]);
+    out += "\"/>\n";
+  }
   for (const auto& l : drawing.polylines) {
     out += "<polyline class=\"" + escaped(l.style) + "\" vector-effect=\"non-scaling-stroke\" points=\"";
     for (std::size_t i = 0; i < l.points.size(); ++i) {
@@ -130,10 +148,18 @@ std::string svg_drawing(const Drawing& drawing, const SvgOptions& o) {
   }
   for (const auto& m : drawing.marks) {
     out += fmt::format("<circle class=\"{}\" vector-effect=\"non-scaling-stroke\" cx=\"{}\" cy=\"{}\" r=\"{}\">",
-                       escaped(m.style), number(m.at.x), number(flipped(m.at.y)), number(radius));
+                       escaped(m.style), number(m.at.x), number(flipped(m.at.y)), number(m.size * radius));
     if (!m.title.empty()) out += "<title>" + escaped(m.title) + "</title>";
     out += "</circle>\n";
   }
+  if (!drawing.labels.empty())
+    out += fmt::format("<g font-size=\"{}\" stroke-width=\"{}\">\n", number(o.label_px / scale), number(3 / scale));
+  for (const auto& l : drawing.labels) {
+    const double offset = 1.6 * radius;  // clear of a mark of the default size
+    out += fmt::format("<text class=\"{}\" x=\"{}\" y=\"{}\">{}</text>\n", escaped(l.style), number(l.at.x + offset),
+                       number(flipped(l.at.y + offset)), escaped(l.text));
+  }
+  if (!drawing.labels.empty()) out += "</g>\n";
   out += "</svg>\n";
   return out;
 }

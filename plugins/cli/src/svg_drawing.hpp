@@ -4,12 +4,16 @@
 // model's size. 3D points reach the page through a chosen view.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "castel/vec.hpp"
 
 namespace castel::cli {
+
+/// Text for XML and HTML: & < > " escaped.
+std::string xml_escaped(const std::string& text);
 
 /// xy, xz, yz: the model seen along -z, -y (x right, z up), -x (y right, z up); iso: from
 /// (1, 1, 1) towards the origin, z up.
@@ -41,12 +45,28 @@ struct DrawnMark {
   PagePoint at;
   std::string title;
   std::string style = "vertex";  ///< vertex, forced, gap, or one of SvgOptions::css
+  double size = 1;               ///< its radius in units of SvgOptions::mark_px
+};
+
+/// Many straight segments as one path (a curvature comb's teeth), drawn under the polylines.
+struct DrawnSegments {
+  std::string style;  ///< its CSS class, one of SvgOptions::css
+  std::vector<std::array<PagePoint, 2>> segments;
+};
+
+/// A short text beside a point (up and to the right of it, clear of a mark there).
+struct DrawnLabel {
+  PagePoint at;
+  std::string text;
+  std::string style = "label";  ///< label, or one of SvgOptions::css
 };
 
 struct Drawing {
   std::string title;
+  std::vector<DrawnSegments> segments;
   std::vector<DrawnPolyline> polylines;
-  std::vector<DrawnMark> marks;  ///< dots drawn over the polylines
+  std::vector<DrawnMark> marks;    ///< dots drawn over the polylines
+  std::vector<DrawnLabel> labels;  ///< drawn last, with a white halo
 };
 
 struct SvgOptions {
@@ -55,13 +75,17 @@ struct SvgOptions {
   double margin = 0.04;        ///< around the drawing, as a fraction of its larger extent
   double stroke_px = 1.25;     ///< line width on the page
   double mark_px = 2.5;        ///< a mark's radius on the page
+  double label_px = 11;        ///< a label's font size on the page
   std::string css;             ///< more rules for the style sheet
+  /// With its xmlns, so that it stands alone as a .svg file; inline in HTML it needs none
+  /// (and the page then names no URL at all).
+  bool standalone = true;
 };
 
-/// One <svg> element (with its xmlns, so that it stands alone as a .svg file and inline in
-/// HTML): an embedded style sheet, no external reference, no script. Strokes use
-/// vector-effect="non-scaling-stroke"; a mark's radius is converted to model units from the
-/// page's scale. An empty drawing gives an empty 1 x 1 page.
+/// One <svg> element (with its xmlns when standalone, so that it stands alone as a .svg file):
+/// an embedded style sheet, no external reference, no script. Strokes use
+/// vector-effect="non-scaling-stroke"; marks' radii and labels' font size are converted to
+/// model units from the page's scale. An empty drawing gives an empty 1 x 1 page.
 std::string svg_drawing(const Drawing& drawing, const SvgOptions& options = {});
 
 }  // namespace castel::cli
