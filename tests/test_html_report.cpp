@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "castel/error.hpp"
 #include "castel/json/document_json.hpp"
 #include "document_continuity.hpp"
 #include "html_report.hpp"
@@ -79,7 +80,7 @@ BOOST_AUTO_TEST_CASE(page_is_well_formed) {
   const std::string& page = sample_page();
   BOOST_TEST(page.rfind("<!DOCTYPE html>\n<html", 0) == 0u);
   BOOST_TEST(unbalanced(page) == "");
-  BOOST_TEST(page.find("<title>castel analyze</title>") != std::string::npos);
+  BOOST_TEST(page.find("<title>castel analyze: carbody.json</title>") != std::string::npos);
   BOOST_TEST(page.find("<h2>carbody.json</h2>") != std::string::npos);
   // The checker itself: a mismatch is found.
   BOOST_TEST(unbalanced("<p><b></p></b>") != "");
@@ -125,11 +126,11 @@ BOOST_AUTO_TEST_CASE(every_joint_by_name_worst_first) {
     }
   BOOST_TEST(joints == 12u);  // README: 8 in the closed silhouette, 2 in the arch, 2 in the shoulder line
   // README's table: the worst is the boot lid's edge (a 68.87 degree corner), then the cowl (30.57).
-  BOOST_TEST(page.find("<tr class=\"lv0\"><td>1</td><td class=\"g\">G0</td><td>C0</td><td>joint</td>"
+  BOOST_TEST(page.find("<tr class=\"lv0\"><td>1</td><td class=\"g\">G0</td><td>C0</td><td class=\"text\">joint</td>"
                        "<td class=\"name\">boot_lid \u2192 tail</td>") != std::string::npos);
-  BOOST_TEST(page.find("<tr class=\"lv0\"><td>2</td><td class=\"g\">G0</td><td>C0</td><td>joint</td>"
+  BOOST_TEST(page.find("<tr class=\"lv0\"><td>2</td><td class=\"g\">G0</td><td>C0</td><td class=\"text\">joint</td>"
                        "<td class=\"name\">bonnet \u2192 windscreen</td>") != std::string::npos);
-  BOOST_TEST(page.find("<tr class=\"lv0\"><td>3</td><td class=\"g\">G0</td><td>C0</td><td>seam</td>"
+  BOOST_TEST(page.find("<tr class=\"lv0\"><td>3</td><td class=\"g\">G0</td><td>C0</td><td class=\"text\">seam</td>"
                        "<td class=\"name\">tennis_ball_seam seam</td>") != std::string::npos);
   // Every place has its row and its marks: one per view it is drawn in.
   BOOST_TEST(occurrences(page, "<tr class=\"lv") == f.continuity.places.size());
@@ -169,13 +170,11 @@ BOOST_AUTO_TEST_CASE(bad_curve_is_named) {
   AnalysedFile f = analysed_sample();
   auto& doc = std::get<DocumentOf<3>>(f.document);
   // Poles too far apart for a tolerance: the drawing's size is infinite.
-  BezierSource<3> far;
-  far.poles = {Vec<3>{{0, 0, 0}}, Vec<3>{{1, 0, 0}}, Vec<3>{{1e300, 1e300, 0}}};
-  doc.curves[0].curve = far;
+  doc.curves[0].curve = Bezier<3>({Vec<3>{{0, 0, 0}}, Vec<3>{{1, 0, 0}}, Vec<3>{{1e300, 1e300, 0}}});
   BOOST_CHECK_EXCEPTION(html_report({f}), Error, [](const Error& e) {
     const std::string m = e.what();
     BOOST_TEST_MESSAGE(m);
-    return m.rfind("carbody.json: curve bonnet: ", 0) == 0;
+    return m == "carbody.json: curve bonnet: its poles are too far apart to draw (their box's diagonal overflows)";
   });
 }
 

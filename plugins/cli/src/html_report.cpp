@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
+#include <optional>
 #include <variant>
 
 #include "castel/bounding_box.hpp"
@@ -38,6 +40,12 @@ std::string c_name(int c) { return c < 0 ? std::string("none") : fmt::format("C{
 std::string value(double x, const char* spec = "{:.4g}") {
   if (std::isinf(x)) return "&#8734;";
   return std::isfinite(x) ? fmt::format(fmt::runtime(spec), x) : std::string("&#8211;");
+}
+
+// An angle below 1e-9 degrees is rounding (the README's smooth joints): shown as about 0, the
+// value on hover.
+std::string angle(double deg) {
+  return std::fabs(deg) < 1e-9 ? fmt::format("<span title=\"{:.4g}\">&#8776;0</span>", deg) : value(deg);
 }
 
 std::string plural(std::size_t n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); }
@@ -147,9 +155,14 @@ FileCurves<D> file_curves(const DocumentOf<D>& doc, const DocumentContinuity& a,
 template <int D>
 std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, const Panel& panel,
                        const std::vector<std::size_t>& rank, bool combs, bool label_all, const std::string& id,
-                       double height_px, const HtmlReportOptions& o, std::string& caption) {
+                       double height_px, const std::string& units, const HtmlReportOptions& o, std::string& caption) {
   std::vector<Vec<D>> poles;
-  for (std::size_t i : panel.curves) poles.insert(poles.end(), fc.curves[i].poles().begin(), fc.curves[i].poles().end());
+  for (std::size_t i : panel.curves) {
+    const auto& own = fc.curves[i].poles();
+    if (!std::isfinite(bounding_box(own).diagonal()))
+      throw Error("curve " + a.names[i] + ": its poles are too far apart to draw (their box's diagonal overflows)");
+    poles.insert(poles.end(), own.begin(), own.end());
+  }
   const double size = poles.empty() ? 0.0 : bounding_box(poles).diagonal();
   const double tol = size > 0 ? 2.5e-4 * size : 1e-6;
   std::vector<Tessellation<D>> polylines;
@@ -166,11 +179,13 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
     for (std::size_t i : panel.curves) mine.push_back(fc.combs[i]);
     scale = comb_scale(mine, 0.1 * size);
   }
-  const double clip = 0.3 * size;
-  caption = fmt::format("tessellated within {:.3g}", tol);
+  const double clip = 0.15 * size;
+  const std::string unit = units.empty() ? std::string() : " " + esc(units);
+  caption = fmt::format("tessellated within {:.3g}{}", tol, unit);
   if (combs)
-    caption += scale > 0 ? fmt::format("; comb scale {:.4g} (tooth = curvature &#215; scale), teeth clipped at {:.3g}",
-                                       scale, clip)
+    caption += scale > 0 ? fmt::format("; comb scale {:.4g}{}&#178; (tooth = curvature &#215; scale), teeth longer "
+                                       "than {:.3g}{} clipped (drawn orange)",
+                                       scale, unit, clip, unit)
                          : std::string("; straight: no comb");
 
   // The views: a planar set in its own plane; else front, side, top and iso.
@@ -235,7 +250,7 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
       const std::size_t i = panel.curves[c];
       DrawnPolyline line{a.names[i], {}, "curve"};
       for (const auto& p : polylines[c].points) line.points.push_back(on_page(p, view));
-      if (label_all && !line.points.empty()) d.labels.push_back({line.points[line.points.size() / 2], a.names[i], "name"});
+      if (!line.points.empty()) d.labels.push_back({line.points[line.points.size() / 2], a.names[i], "name"});
       d.polylines.push_back(std::move(line));
     }
     // Better places drawn first, so that the worst lie on top.
@@ -253,18 +268,24 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
   return out + "</div>\n";
 }
 
-const char* const place_header =
-    "<tr><th>#</th><th>G</th><th>C</th><th>kind</th><th>place</th><th>wire</th><th>gap</th><th>angle&#176;</th>"
-    "<th>speed</th><th>&#954; in</th><th>&#954; out</th><th>K rel</th><th>dK/ds rel</th><th>reason</th></tr>\n";
+// K rel: |K out - K in| / max |K| (G2's criterion); dK/ds rel: G3's (joint_continuity.hpp).
+std::string place_header(const std::string& units) {
+  const std::string per = units.empty() ? std::string() : " (1/" + esc(units) + ")";
+  return "<tr><th>#</th><th>G</th><th>C</th><th class=\"text\">kind</th><th class=\"text\">place</th>"
+         "<th class=\"text\">wire</th><th>gap</th><th>angle&#176;</th>"
+         "<th>speed</th><th>&#954; in" + per + "</th><th>&#954; out" + per +
+         "</th><th>K rel</th><th>dK/ds rel</th><th class=\"text\">reason</th></tr>\n";
+}
 
 std::string place_row(const DocumentContinuity& a, const Place& p, std::size_t rank, const std::string& wire) {
   const JointContinuity& j = p.joint;
   const auto k = [&](double x) { return j.curvature_measured ? value(x) : std::string("&#8211;"); };
   return fmt::format(
-      "<tr class=\"{}\"><td>{}</td><td class=\"g\">{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td><td>{}</td>"
+      "<tr class=\"{}\"><td>{}</td><td class=\"g\">{}</td><td>{}</td><td class=\"text\">{}</td><td class=\"name\">{}</td>"
+      "<td class=\"text\">{}</td>"
       "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"reason\">{}</td></tr>\n",
       level_class(j.G), rank, level_name(j.G), c_name(j.C), p.kind, esc(place_name(a, p)), esc(wire), value(j.gap, "{:.3g}"),
-      value(j.angle_deg), j.speed_ratio ? value(*j.speed_ratio) : std::string("&#8211;"), k(j.curvature_in),
+      angle(j.angle_deg), j.speed_ratio ? value(*j.speed_ratio) : std::string("&#8211;"), k(j.curvature_in),
       k(j.curvature_out), k(j.curvature_vector_rel), k(j.curvature_rate_rel), esc(j.reason));
 }
 
@@ -349,7 +370,7 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     Panel overview{"every curve", {}, {}, order};
     for (std::size_t c = 0; c < a.names.size(); ++c) overview.curves.push_back(c);
     std::string caption;
-    const std::string views = views_html(fc, a, overview, rank, false, false, id + "-all", o.overview_height_px, o, caption);
+    const std::string views = views_html(fc, a, overview, rank, false, false, id + "-all", o.overview_height_px, doc.units, o, caption);
     out += "<div class=\"panel\">\n<h3>Every curve</h3>\n<p class=\"caption\">The places coloured by the G they reach, "
            "joints large and labelled by their rank in the table; " +
            caption + ".</p>\n" + views + "</div>\n";
@@ -357,13 +378,15 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
   for (std::size_t k = 0; k < panels.size(); ++k) {
     std::string caption;
     const std::string views =
-        views_html(fc, a, panels[k], rank, true, true, fmt::format("{}-p{}", id, k), o.panel_height_px, o, caption);
+        views_html(fc, a, panels[k], rank, true, true, fmt::format("{}-p{}", id, k), o.panel_height_px, doc.units, o,
+                   caption);
     out += "<div class=\"panel\">\n<h3>" + esc(panels[k].heading) + "</h3>\n<p class=\"summary\">" + panels[k].summary +
            "</p>\n<p class=\"caption\">" + caption + ".</p>\n" + views + "</div>\n";
   }
-  out += "<h3>Every place, worst first</h3>\n<table class=\"places\">\n" + std::string(place_header);
+  out += "<h3>Every place, worst first</h3>\n<div class=\"scroll\">\n<table class=\"places\">\n" +
+         place_header(doc.units);
   for (std::size_t r = 0; r < order.size(); ++r) out += place_row(a, a.places[order[r]], r + 1, wire_of[order[r]]);
-  out += "</table>\n</section>\n";
+  out += "</table>\n</div>\n</section>\n";
   return out;
 }
 
@@ -377,7 +400,8 @@ h3 { font-size: 16px; margin: 18px 0 4px; }
 p { margin: 4px 0; }
 .caption { color: #607d8b; font-size: 12.5px; }
 .panel { background: #ffffff; border: 1px solid #dfe5e8; border-radius: 6px; padding: 8px 12px 10px; margin: 12px 0; }
-.views svg { display: block; max-width: 100%; height: auto; margin-top: 6px; }
+.views svg { display: block; max-width: 100%; height: auto; margin: 6px auto 0; }
+.scroll { overflow-x: auto; }
 .view { display: none; }
 .views > .view:only-child { display: block; }
 .v-xz:checked ~ .view-xz, .v-yz:checked ~ .view-yz, .v-xy:checked ~ .view-xy, .v-iso:checked ~ .view-iso { display: block; }
@@ -388,8 +412,10 @@ p { margin: 4px 0; }
 table { border-collapse: collapse; margin: 6px 0; font-size: 12.5px; background: #ffffff; }
 th, td { border: 1px solid #dfe5e8; padding: 2px 7px; text-align: right; white-space: nowrap; }
 th { background: #eceff1; }
-td.name, td.reason { text-align: left; font-family: monospace; }
-td.reason { white-space: normal; min-width: 220px; }
+th.text { text-align: left; }
+td.name, td.reason, table.wires td, table.wires th, td.text { text-align: left; }
+td.name { font-family: monospace; }
+td.reason { white-space: normal; min-width: 150px; max-width: 260px; }
 tr.lv0 td.g, tr.lv1 td.g, tr.lv2 td.g, tr.lv3 td.g, tr.lvgap td.g, td.g { font-weight: bold; }
 .chip { display: inline-block; padding: 0 7px; border-radius: 9px; font-size: 12.5px; font-weight: bold; }
 .chip.lv3, td.lv3, tr.lv3 td.g { background: #c8e6c9; color: #1b5e20; }
@@ -402,7 +428,7 @@ tr.lv0 td.g, tr.lv1 td.g, tr.lv2 td.g, tr.lv3 td.g, tr.lvgap td.g, td.g { font-w
 polyline.curve { stroke: #263238; }
 polyline.envelope { stroke: #7986cb; stroke-width: 1px; }
 path.tooth { stroke: #c5cae9; }
-path.tooth-clipped { stroke: #9fa8da; stroke-dasharray: 3 2; }
+path.tooth-clipped { stroke: #ffcc80; }
 circle.mark { stroke: #ffffff; stroke-width: 1px; }
 circle.lv3 { fill: #2e7d32; }
 circle.lv2 { fill: #0277bd; }
@@ -430,7 +456,7 @@ std::string legend() {
   out += "<span><svg width=\"34\" height=\"14\" viewBox=\"0 0 34 14\"><path class=\"tooth\" d=\"M4,13 L4,3 M10,13 L10,5 "
          "M16,13 L16,6 M22,13 L22,5 M28,13 L28,3\"/><polyline class=\"envelope\" fill=\"none\" "
          "points=\"4,3 10,5 16,6 22,5 28,3\"/></svg> curvature comb: teeth away from the centre of curvature, as long "
-         "as curvature &#215; scale; its envelope steps at a G2 break and kinks at a G3 break</span>";
+         "as curvature &#215; scale (clipped ones orange); its envelope steps at a G2 break and kinks at a G3 break</span>";
   return out + "</div>\n";
 }
 
@@ -439,7 +465,10 @@ std::string legend() {
 std::string html_report(const std::vector<AnalysedFile>& files, const HtmlReportOptions& o) {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
   out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
-  out += "<title>" + esc(o.title) + "</title>\n<style>\n" + page_css + "</style>\n</head>\n<body>\n<main>\n";
+  std::string short_names;
+  for (const auto& f : files)
+    short_names += (short_names.empty() ? ": " : ", ") + std::filesystem::path(f.file).filename().string();
+  out += "<title>" + esc(o.title + short_names) + "</title>\n<style>\n" + page_css + "</style>\n</head>\n<body>\n<main>\n";
   out += "<h1>" + esc(o.title) + "</h1>\n";
   std::string names;
   for (const auto& f : files) names += (names.empty() ? "" : ", ") + esc(f.file);

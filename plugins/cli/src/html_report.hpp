@@ -37,7 +37,7 @@ struct HtmlReportOptions {
 /// The page. Tessellation (tessellation.hpp) at 2.5e-4 of each drawing's size (the diagonal
 /// of its curves' poles' box): a quarter of a pixel when that size spans the drawing. Combs
 /// at one scale per panel, comb_scale's 95th-percentile tooth a tenth of its size, teeth
-/// clipped at three times that (drawn darker). Throws castel::Error naming the file and the
+/// clipped at 1.5 times that (drawn orange). Throws castel::Error naming the file and the
 /// curve when a curve cannot be tessellated or combed.
 std::string html_report(const std::vector<AnalysedFile>& files, const HtmlReportOptions& options = {});
 
