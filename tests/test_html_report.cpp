@@ -140,6 +140,21 @@ BOOST_AUTO_TEST_CASE(every_joint_by_name_worst_first) {
   BOOST_TEST(page.find("Tolerances (occt): position 0.001 mm, angle 0.0573&#176;, curvature 1%") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(panels_beyond_the_limit_are_left_out_worst_kept) {
+  HtmlReportOptions o;
+  o.max_panels = 2;
+  const std::string page = html_report({analysed_sample()}, o);
+  // The two panels with the worst places: the silhouette (#1, the boot lid's corner) and the
+  // tennis-ball seam (#3, its seam); the arch, the shoulder line and the helix are left out.
+  BOOST_TEST(page.find("<h3>wire side_silhouette</h3>") != std::string::npos);
+  BOOST_TEST(page.find("<h3>curve tennis_ball_seam</h3>") != std::string::npos);
+  for (const char* gone : {"<h3>wire front_wheel_arch</h3>", "<h3>wire shoulder_line</h3>", "<h3>curve helix</h3>"})
+    BOOST_TEST(page.find(gone) == std::string::npos, gone);
+  BOOST_TEST(page.find("3 more wires and curves") != std::string::npos);
+  BOOST_TEST(occurrences(page, "<div class=\"view view-") == 4u + 1u + 4u);  // overview, silhouette, seam
+  BOOST_TEST(unbalanced(page) == "");
+}
+
 BOOST_AUTO_TEST_CASE(svg_drawing_inline_labels_and_segments) {
   Drawing d;
   d.polylines.push_back({"a", {{0, 0}, {100, 0}}, "curve"});

@@ -335,6 +335,27 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     panels.push_back(std::move(panel));
   }
 
+  // Too many to draw: the worst max_panels, in the document's order; the rest in the overview
+  // and the table only.
+  std::size_t left_out = 0;
+  if (panels.size() > o.max_panels) {
+    const auto worst_rank = [&](const Panel& p) {
+      const auto w = worst_of(a, p.places);
+      return w ? rank[*w] : a.places.size() + 1;
+    };
+    std::vector<std::size_t> by_rank(panels.size());
+    for (std::size_t k = 0; k < by_rank.size(); ++k) by_rank[k] = k;
+    std::stable_sort(by_rank.begin(), by_rank.end(),
+                     [&](std::size_t x, std::size_t y) { return worst_rank(panels[x]) < worst_rank(panels[y]); });
+    std::vector<bool> kept(panels.size(), false);
+    for (std::size_t k = 0; k < o.max_panels; ++k) kept[by_rank[k]] = true;
+    std::vector<Panel> chosen;
+    for (std::size_t k = 0; k < panels.size(); ++k)
+      if (kept[k]) chosen.push_back(std::move(panels[k]));
+    left_out = panels.size() - chosen.size();
+    panels = std::move(chosen);
+  }
+
   const Counts all = counts(a, order);
   const ContinuityTolerances& t = f.tolerances;
   std::string out = fmt::format("<section class=\"file\">\n<h2>{}</h2>\n", esc(f.file));
@@ -366,7 +387,7 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     out += "</table>\n";
   }
   const std::string id = fmt::format("f{}", file_index);
-  if (panels.size() > 1) {
+  if (panels.size() + left_out > 1) {
     Panel overview{"every curve", {}, {}, order};
     for (std::size_t c = 0; c < a.names.size(); ++c) overview.curves.push_back(c);
     std::string caption;
@@ -383,6 +404,10 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     out += "<div class=\"panel\">\n<h3>" + esc(panels[k].heading) + "</h3>\n<p class=\"summary\">" + panels[k].summary +
            "</p>\n<p class=\"caption\">" + caption + ".</p>\n" + views + "</div>\n";
   }
+  if (left_out > 0)
+    out += fmt::format("<p class=\"caption\">{} more wires and curves, whose worst places are better, are drawn in the "
+                       "overview only; their places are in the table.</p>\n",
+                       left_out);
   out += "<h3>Every place, worst first</h3>\n<div class=\"scroll\">\n<table class=\"places\">\n" +
          place_header(doc.units);
   for (std::size_t r = 0; r < order.size(); ++r) out += place_row(a, a.places[order[r]], r + 1, wire_of[order[r]]);

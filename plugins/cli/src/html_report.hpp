@@ -7,6 +7,7 @@
 // front, side, top and iso views (radio buttons and CSS, so they work without JS too).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct HtmlReportOptions {
   double drawing_width_px = 1240;    ///< every drawing fits in this width
   double panel_height_px = 480;      ///< and in this height (a wire's or a curve's panel)
   double overview_height_px = 560;   ///< a file's overview
+  /// Panels drawn per file at most: the wires and curves with the worst places (the page of
+  /// a file with hundreds of wires stays a few MB); the others are in the overview and the table.
+  std::size_t max_panels = 30;
   /// Teeth per curve, about: each knot span gets its share, at least 4 and at most 64.
   int comb_teeth_per_curve = 96;
 };
