@@ -3,10 +3,9 @@
 // the table worst first, nothing outside the page; the drawing module's additions
 // (svg_drawing.hpp); and, where Chromium is installed, a headless screenshot of the page.
 #define BOOST_TEST_MODULE html_report
-#include <boost/test/unit_test.hpp>
-
 #include <sys/wait.h>
 
+#include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +33,8 @@ AnalysedFile analysed_sample() {
 }
 
 const std::string& sample_page() {
-  static const std::string page = html_report({analysed_sample()}, {.title = "castel analyze", .preset = "occt"});
+  static const std::string page =
+      html_report({analysed_sample()}, {.title = "castel analyze", .preset = "occt"});
   return page;
 }
 
@@ -59,7 +59,8 @@ std::string unbalanced(const std::string& page) {
     if (tag[0] == '/') {
       const std::string name = tag.substr(1);
       if (open.empty() || open.back() != name)
-        return "</" + name + "> at " + std::to_string(end) + " closes " + (open.empty() ? "nothing" : "<" + open.back() + ">");
+        return "</" + name + "> at " + std::to_string(end) + " closes " +
+               (open.empty() ? "nothing" : "<" + open.back() + ">");
       open.pop_back();
       continue;
     }
@@ -89,7 +90,8 @@ BOOST_AUTO_TEST_CASE(page_is_well_formed) {
 
 BOOST_AUTO_TEST_CASE(page_refers_to_nothing_outside) {
   const std::string& page = sample_page();
-  for (const char* banned : {"http", "src=", "href=", "@import", "url(", "<script", "<link", "<image", "<use"})
+  for (const char* banned :
+       {"http", "src=", "href=", "@import", "url(", "<script", "<link", "<image", "<use"})
     BOOST_TEST(page.find(banned) == std::string::npos, banned);
 }
 
@@ -102,7 +104,8 @@ BOOST_AUTO_TEST_CASE(one_svg_per_view) {
   BOOST_TEST(occurrences(page, "<svg ") == 5u * 4u + 1u + 6u);
   BOOST_TEST(occurrences(page, "<div class=\"view view-xz\">") == 6u);
   // Every view's div holds exactly one <svg>.
-  for (std::size_t at = 0; (at = page.find("<div class=\"view view-", at)) != std::string::npos; ++at) {
+  for (std::size_t at = 0; (at = page.find("<div class=\"view view-", at)) != std::string::npos;
+       ++at) {
     const std::size_t end = page.find("</div>", at);
     BOOST_TEST(occurrences(page.substr(at, end - at), "<svg ") == 1u);
   }
@@ -110,7 +113,8 @@ BOOST_AUTO_TEST_CASE(one_svg_per_view) {
   // is 4.5 m long and 1.4 m high, the shoulder line bulges 0.1 m); the helix (r = 10, 25 high,
   // panel 3 after the three wires) in iso.
   BOOST_TEST(page.find("id=\"f0-all-xz\" class=\"v-xz\" checked=\"checked\"") != std::string::npos);
-  BOOST_TEST(page.find("id=\"f0-p3-iso\" class=\"v-iso\" checked=\"checked\"") != std::string::npos);
+  BOOST_TEST(page.find("id=\"f0-p3-iso\" class=\"v-iso\" checked=\"checked\"") !=
+             std::string::npos);
   BOOST_TEST(occurrences(page, "checked=\"checked\"") == 5u);
 }
 
@@ -121,23 +125,30 @@ BOOST_AUTO_TEST_CASE(every_joint_by_name_worst_first) {
   for (const auto& p : f.continuity.places)
     if (p.kind == "joint") {
       ++joints;
-      const std::string name = f.continuity.names[p.curves[0]] + " \u2192 " + f.continuity.names[p.curves[1]];
+      const std::string name =
+          f.continuity.names[p.curves[0]] + " \u2192 " + f.continuity.names[p.curves[1]];
       BOOST_TEST(page.find("<td class=\"name\">" + name + "</td>") != std::string::npos, name);
     }
-  BOOST_TEST(joints == 12u);  // README: 8 in the closed silhouette, 2 in the arch, 2 in the shoulder line
-  // README's table: the worst is the boot lid's edge (a 68.87 degree corner), then the cowl (30.57).
-  BOOST_TEST(page.find("<tr class=\"lv0\"><td>1</td><td class=\"g\">G0</td><td>C0</td><td class=\"text\">joint</td>"
+  BOOST_TEST(joints ==
+             12u);  // README: 8 in the closed silhouette, 2 in the arch, 2 in the shoulder line
+  // README's table: the worst is the boot lid's edge (a 68.87 degree corner), then the cowl
+  // (30.57).
+  BOOST_TEST(page.find("<tr class=\"lv0\"><td>1</td><td class=\"g\">G0</td><td>C0</td><td "
+                       "class=\"text\">joint</td>"
                        "<td class=\"name\">boot_lid \u2192 tail</td>") != std::string::npos);
-  BOOST_TEST(page.find("<tr class=\"lv0\"><td>2</td><td class=\"g\">G0</td><td>C0</td><td class=\"text\">joint</td>"
+  BOOST_TEST(page.find("<tr class=\"lv0\"><td>2</td><td class=\"g\">G0</td><td>C0</td><td "
+                       "class=\"text\">joint</td>"
                        "<td class=\"name\">bonnet \u2192 windscreen</td>") != std::string::npos);
-  BOOST_TEST(page.find("<tr class=\"lv0\"><td>3</td><td class=\"g\">G0</td><td>C0</td><td class=\"text\">seam</td>"
+  BOOST_TEST(page.find("<tr class=\"lv0\"><td>3</td><td class=\"g\">G0</td><td>C0</td><td "
+                       "class=\"text\">seam</td>"
                        "<td class=\"name\">tennis_ball_seam seam</td>") != std::string::npos);
   // Every place has its row and its marks: one per view it is drawn in.
   BOOST_TEST(occurrences(page, "<tr class=\"lv") == f.continuity.places.size());
   // README: the roof's two knots, roof > rear_window, nose > bonnet, arch_front > arch_crown, the
   // crown's knot, shoulder_front > shoulder_mid and the shoulder's knot 0.3.
   BOOST_TEST(occurrences(page, "<td class=\"g\">G3</td>") == 8u);
-  BOOST_TEST(page.find("Tolerances (occt): position 0.001 mm, angle 0.0573&#176;, curvature 1%") != std::string::npos);
+  BOOST_TEST(page.find("Tolerances (occt): position 0.001 mm, angle 0.0573&#176;, curvature 1%") !=
+             std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(panels_beyond_the_limit_are_left_out_worst_kept) {
@@ -148,17 +159,20 @@ BOOST_AUTO_TEST_CASE(panels_beyond_the_limit_are_left_out_worst_kept) {
   // tennis-ball seam (#3, its seam); the arch, the shoulder line and the helix are left out.
   BOOST_TEST(page.find("<h3>wire side_silhouette</h3>") != std::string::npos);
   BOOST_TEST(page.find("<h3>curve tennis_ball_seam</h3>") != std::string::npos);
-  for (const char* gone : {"<h3>wire front_wheel_arch</h3>", "<h3>wire shoulder_line</h3>", "<h3>curve helix</h3>"})
+  for (const char* gone :
+       {"<h3>wire front_wheel_arch</h3>", "<h3>wire shoulder_line</h3>", "<h3>curve helix</h3>"})
     BOOST_TEST(page.find(gone) == std::string::npos, gone);
   BOOST_TEST(page.find("3 more wires and curves") != std::string::npos);
-  BOOST_TEST(occurrences(page, "<div class=\"view view-") == 4u + 1u + 4u);  // overview, silhouette, seam
+  BOOST_TEST(occurrences(page, "<div class=\"view view-") ==
+             4u + 1u + 4u);  // overview, silhouette, seam
   BOOST_TEST(unbalanced(page) == "");
 }
 
 BOOST_AUTO_TEST_CASE(svg_drawing_inline_labels_and_segments) {
   Drawing d;
   d.polylines.push_back({"a", {{0, 0}, {100, 0}}, "curve"});
-  d.segments.push_back({"tooth", {{PagePoint{0, 0}, PagePoint{0, 10}}, {PagePoint{50, 0}, PagePoint{50, 20}}}});
+  d.segments.push_back(
+      {"tooth", {{PagePoint{0, 0}, PagePoint{0, 10}}, {PagePoint{50, 0}, PagePoint{50, 20}}}});
   d.labels.push_back({{100, 0}, "#1 <a&b>", "label"});
   d.marks.push_back({{100, 0}, "", "vertex", 2});
   SvgOptions o;
@@ -170,12 +184,16 @@ BOOST_AUTO_TEST_CASE(svg_drawing_inline_labels_and_segments) {
   BOOST_TEST(standalone.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\" ", 0) == 0u);
   o.standalone = false;
   const std::string inline_svg = svg_drawing(d, o);
-  BOOST_TEST(inline_svg.rfind("<svg width=\"200\" height=\"40\" viewBox=\"0 -20 100 20\">", 0) == 0u, inline_svg);
+  BOOST_TEST(
+      inline_svg.rfind("<svg width=\"200\" height=\"40\" viewBox=\"0 -20 100 20\">", 0) == 0u,
+      inline_svg);
   BOOST_TEST(inline_svg.find("http") == std::string::npos);
   // y up: the teeth go to -10 and -20 on the page, in one path.
   BOOST_TEST(inline_svg.find("d=\"M0,0 L0,-10 M50,0 L50,-20\"") != std::string::npos, inline_svg);
-  // 2 page pixels per model unit: a label of 11 px is 5.5 units, its halo 1.5; a mark of size 2 has radius 2.
-  BOOST_TEST(inline_svg.find("<g font-size=\"5.5\" stroke-width=\"1.5\">") != std::string::npos, inline_svg);
+  // 2 page pixels per model unit: a label of 11 px is 5.5 units, its halo 1.5; a mark of size 2 has
+  // radius 2.
+  BOOST_TEST(inline_svg.find("<g font-size=\"5.5\" stroke-width=\"1.5\">") != std::string::npos,
+             inline_svg);
   BOOST_TEST(inline_svg.find("&lt;a&amp;b&gt;</text>") != std::string::npos);
   BOOST_TEST(inline_svg.find("r=\"2\"") != std::string::npos, inline_svg);
   BOOST_TEST(unbalanced(inline_svg) == "");
@@ -185,11 +203,14 @@ BOOST_AUTO_TEST_CASE(bad_curve_is_named) {
   AnalysedFile f = analysed_sample();
   auto& doc = std::get<DocumentOf<3>>(f.document);
   // Poles too far apart for a tolerance: the drawing's size is infinite.
-  doc.curves[0].curve = Bezier<3>({Vec<3>{{0, 0, 0}}, Vec<3>{{1, 0, 0}}, Vec<3>{{1e300, 1e300, 0}}});
+  doc.curves[0].curve =
+      Bezier<3>({Vec<3>{{0, 0, 0}}, Vec<3>{{1, 0, 0}}, Vec<3>{{1e300, 1e300, 0}}});
   BOOST_CHECK_EXCEPTION(html_report({f}), Error, [](const Error& e) {
     const std::string m = e.what();
     BOOST_TEST_MESSAGE(m);
-    return m == "carbody.json: curve bonnet: its poles are too far apart to draw (their box's diagonal overflows)";
+    return m ==
+           "carbody.json: curve bonnet: its poles are too far apart to draw (their box's diagonal "
+           "overflows)";
   });
 }
 
@@ -204,11 +225,12 @@ BOOST_AUTO_TEST_CASE(chromium_screenshot) {
   BOOST_TEST_REQUIRE(dir != nullptr);
   const std::filesystem::path tmp(dir), html = tmp / "report.html", png = tmp / "report.png";
   std::ofstream(html) << sample_page();
-  const std::string command = "chromium --headless --no-sandbox --disable-gpu --no-first-run "
-                              "--disable-background-networking --disable-component-update --disable-sync "
-                              "--user-data-dir=" + (tmp / "profile").string() + " --screenshot=" + png.string() +
-                              " --window-size=1400,1000 file://" + html.string() + " > " + (tmp / "log").string() +
-                              " 2>&1";
+  const std::string command =
+      "chromium --headless --no-sandbox --disable-gpu --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync "
+      "--user-data-dir=" +
+      (tmp / "profile").string() + " --screenshot=" + png.string() +
+      " --window-size=1400,1000 file://" + html.string() + " > " + (tmp / "log").string() + " 2>&1";
   const int status = std::system(command.c_str());
   BOOST_TEST((WIFEXITED(status) && WEXITSTATUS(status) == 0), command);
   BOOST_TEST_REQUIRE(std::filesystem::exists(png));

@@ -21,21 +21,31 @@ namespace castel::cli {
 
 namespace {
 
-std::string esc(const std::string& text) { return xml_escaped(text); }
+std::string esc(const std::string& text) {
+  return xml_escaped(text);
+}
 
 // G3..G0 and a gap (G = -1): the marks' and the table's CSS classes.
 const char* level_class(int g) {
   switch (g) {
-    case 3: return "lv3";
-    case 2: return "lv2";
-    case 1: return "lv1";
-    case 0: return "lv0";
+    case 3:
+      return "lv3";
+    case 2:
+      return "lv2";
+    case 1:
+      return "lv1";
+    case 0:
+      return "lv0";
   }
   return "lvgap";
 }
 
-std::string level_name(int g) { return g < 0 ? std::string("gap") : fmt::format("G{}", g); }
-std::string c_name(int c) { return c < 0 ? std::string("none") : fmt::format("C{}", c); }
+std::string level_name(int g) {
+  return g < 0 ? std::string("gap") : fmt::format("G{}", g);
+}
+std::string c_name(int c) {
+  return c < 0 ? std::string("none") : fmt::format("C{}", c);
+}
 
 std::string value(double x, const char* spec = "{:.4g}") {
   if (std::isinf(x)) return "&#8734;";
@@ -45,23 +55,29 @@ std::string value(double x, const char* spec = "{:.4g}") {
 // An angle below 1e-9 degrees is rounding (the README's smooth joints): shown as about 0, the
 // value on hover.
 std::string angle(double deg) {
-  return std::fabs(deg) < 1e-9 ? fmt::format("<span title=\"{:.4g}\">&#8776;0</span>", deg) : value(deg);
+  return std::fabs(deg) < 1e-9 ? fmt::format("<span title=\"{:.4g}\">&#8776;0</span>", deg)
+                               : value(deg);
 }
 
-std::string plural(std::size_t n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); }
+std::string plural(std::size_t n, const char* what) {
+  return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
+}
 
 // "bonnet → windscreen", "roof knot t=0.3 (m=1)", "tennis_ball_seam seam".
 std::string place_name(const DocumentContinuity& a, const Place& p) {
   if (p.kind == "joint") return a.names[p.curves[0]] + " \u2192 " + a.names[p.curves[1]];
-  if (p.kind == "knot") return fmt::format("{} knot t={:.6g} (m={})", a.names[p.curves[0]], p.t[0], p.multiplicity);
+  if (p.kind == "knot")
+    return fmt::format("{} knot t={:.6g} (m={})", a.names[p.curves[0]], p.t[0], p.multiplicity);
   return a.names[p.curves[0]] + " seam";
 }
 
 std::string place_title(const DocumentContinuity& a, const Place& p, std::size_t rank) {
   const JointContinuity& j = p.joint;
-  std::string t = fmt::format("#{} {} {}: {} {}, gap {:.3g}, angle {:.4g} deg", rank, p.kind, place_name(a, p),
-                              level_name(j.G), c_name(j.C), j.gap, j.angle_deg);
-  if (j.curvature_measured) t += fmt::format(", K rel {:.3g}, dK/ds rel {:.3g}", j.curvature_vector_rel, j.curvature_rate_rel);
+  std::string t = fmt::format("#{} {} {}: {} {}, gap {:.3g}, angle {:.4g} deg", rank, p.kind,
+                              place_name(a, p), level_name(j.G), c_name(j.C), j.gap, j.angle_deg);
+  if (j.curvature_measured)
+    t += fmt::format(", K rel {:.3g}, dK/ds rel {:.3g}", j.curvature_vector_rel,
+                     j.curvature_rate_rel);
   if (!j.reason.empty()) t += "; " + j.reason;
   return t;
 }
@@ -86,14 +102,17 @@ std::string level_chips(const Counts& c) {
   std::string out;
   for (int g = 3; g >= -1; --g)
     if (c.by_level[g + 1] > 0)
-      out += fmt::format("<span class=\"chip {}\">{} {}</span> ", level_class(g), level_name(g), c.by_level[g + 1]);
+      out += fmt::format("<span class=\"chip {}\">{} {}</span> ", level_class(g), level_name(g),
+                         c.by_level[g + 1]);
   return out.empty() ? std::string("no places") : out;
 }
 
-std::optional<std::size_t> worst_of(const DocumentContinuity& a, const std::vector<std::size_t>& places) {
+std::optional<std::size_t> worst_of(const DocumentContinuity& a,
+                                    const std::vector<std::size_t>& places) {
   if (places.empty()) return std::nullopt;
-  return *std::min_element(places.begin(), places.end(),
-                           [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
+  return *std::min_element(places.begin(), places.end(), [&](std::size_t x, std::size_t y) {
+    return worse(a.places[x], a.places[y]);
+  });
 }
 
 // A panel of the page: a wire, or a curve in no wire.
@@ -109,8 +128,10 @@ struct ViewChoice {
   const char* label;
 };
 
-constexpr std::array<ViewChoice, 4> all_views{
-    {{View::xz, "front (xz)"}, {View::yz, "side (yz)"}, {View::xy, "top (xy)"}, {View::iso, "iso"}}};
+constexpr std::array<ViewChoice, 4> all_views{{{View::xz, "front (xz)"},
+                                               {View::yz, "side (yz)"},
+                                               {View::xy, "top (xy)"},
+                                               {View::iso, "iso"}}};
 
 template <int D>
 PagePoint on_page(const Vec<D>& p, View view) {
@@ -135,7 +156,8 @@ struct FileCurves {
 };
 
 template <int D>
-FileCurves<D> file_curves(const DocumentOf<D>& doc, const DocumentContinuity& a, const HtmlReportOptions& o) {
+FileCurves<D> file_curves(const DocumentOf<D>& doc, const DocumentContinuity& a,
+                          const HtmlReportOptions& o) {
   FileCurves<D> out;
   for (std::size_t i = 0; i < doc.curves.size(); ++i) {
     try {
@@ -154,13 +176,15 @@ FileCurves<D> file_curves(const DocumentOf<D>& doc, const DocumentContinuity& a,
 // several views are switched by radio buttons and CSS alone.
 template <int D>
 std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, const Panel& panel,
-                       const std::vector<std::size_t>& rank, bool combs, bool label_all, const std::string& id,
-                       double height_px, const std::string& units, const HtmlReportOptions& o, std::string& caption) {
+                       const std::vector<std::size_t>& rank, bool combs, bool label_all,
+                       const std::string& id, double height_px, const std::string& units,
+                       const HtmlReportOptions& o, std::string& caption) {
   std::vector<Vec<D>> poles;
   for (std::size_t i : panel.curves) {
     const auto& own = fc.curves[i].poles();
     if (!std::isfinite(bounding_box(own).diagonal()))
-      throw Error("curve " + a.names[i] + ": its poles are too far apart to draw (their box's diagonal overflows)");
+      throw Error("curve " + a.names[i] +
+                  ": its poles are too far apart to draw (their box's diagonal overflows)");
     poles.insert(poles.end(), own.begin(), own.end());
   }
   const double size = poles.empty() ? 0.0 : bounding_box(poles).diagonal();
@@ -183,10 +207,13 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
   const std::string unit = units.empty() ? std::string() : " " + esc(units);
   caption = fmt::format("tessellated within {:.3g}{}", tol, unit);
   if (combs)
-    caption += scale > 0 ? fmt::format("; comb scale {:.4g}{}&#178; (tooth = curvature &#215; scale), teeth longer "
-                                       "than {:.3g}{} clipped (drawn orange)",
-                                       scale, unit, clip, unit)
-                         : std::string("; straight: no comb");
+    caption +=
+        scale > 0
+            ? fmt::format(
+                  "; comb scale {:.4g}{}&#178; (tooth = curvature &#215; scale), teeth longer "
+                  "than {:.3g}{} clipped (drawn orange)",
+                  scale, unit, clip, unit)
+            : std::string("; straight: no comb");
 
   // The views: a planar set in its own plane; else front, side, top and iso.
   std::vector<ViewChoice> views;
@@ -198,13 +225,16 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
     for (const auto& t : polylines) points.insert(points.end(), t.points.begin(), t.points.end());
     const View fitting = fitting_view(points);
     if (fitting != View::iso) {
-      views.push_back({fitting, fitting == View::xy ? "top (xy)" : fitting == View::xz ? "front (xz)" : "side (yz)"});
+      views.push_back({fitting, fitting == View::xy   ? "top (xy)"
+                                : fitting == View::xz ? "front (xz)"
+                                                      : "side (yz)"});
     } else {
       views.assign(all_views.begin(), all_views.end());
       // Nearly flat (the smallest extent at most 0.35 of the largest): seen along that axis first.
       const Box<3> box = bounding_box(points);
       const Vec<3> e = box.max - box.min;
-      const std::size_t thin = static_cast<std::size_t>(std::min_element(e.c.begin(), e.c.end()) - e.c.begin());
+      const std::size_t thin =
+          static_cast<std::size_t>(std::min_element(e.c.begin(), e.c.end()) - e.c.begin());
       const double largest = std::max({e[0], e[1], e[2]});
       first = 3;
       if (e[thin] <= 0.35 * largest) first = thin == 0 ? 1 : thin == 1 ? 0 : 2;
@@ -221,8 +251,9 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
   if (views.size() > 1)
     for (std::size_t v = 0; v < views.size(); ++v)
       out += fmt::format(
-          "<input type=\"radio\" name=\"{0}\" id=\"{0}-{1}\" class=\"v-{1}\"{2}/><label for=\"{0}-{1}\">{3}</label>\n", id,
-          view_name(views[v].view), v == first ? " checked=\"checked\"" : "", views[v].label);
+          "<input type=\"radio\" name=\"{0}\" id=\"{0}-{1}\" class=\"v-{1}\"{2}/><label "
+          "for=\"{0}-{1}\">{3}</label>\n",
+          id, view_name(views[v].view), v == first ? " checked=\"checked\"" : "", views[v].label);
   for (std::size_t v = 0; v < views.size(); ++v) {
     const View view = views[v].view;
     Drawing d;
@@ -238,7 +269,9 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
           const double length = distance(p, tip);
           const bool long_tooth = length > clip;
           if (long_tooth) tip = p + (clip / length) * (tip - p);
-          if (length > 0) (long_tooth ? clipped : teeth).segments.push_back({on_page(p, view), on_page(tip, view)});
+          if (length > 0)
+            (long_tooth ? clipped : teeth)
+                .segments.push_back({on_page(p, view), on_page(tip, view)});
           envelope.points.push_back(on_page(tip, view));
         }
         d.polylines.push_back(std::move(envelope));
@@ -250,20 +283,25 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
       const std::size_t i = panel.curves[c];
       DrawnPolyline line{a.names[i], {}, "curve"};
       for (const auto& p : polylines[c].points) line.points.push_back(on_page(p, view));
-      if (!line.points.empty()) d.labels.push_back({line.points[line.points.size() / 2], a.names[i], "name"});
+      if (!line.points.empty())
+        d.labels.push_back({line.points[line.points.size() / 2], a.names[i], "name"});
       d.polylines.push_back(std::move(line));
     }
     // Better places drawn first, so that the worst lie on top.
     std::vector<std::size_t> places = panel.places;
-    std::sort(places.begin(), places.end(), [&](std::size_t x, std::size_t y) { return rank[x] > rank[y]; });
+    std::sort(places.begin(), places.end(),
+              [&](std::size_t x, std::size_t y) { return rank[x] > rank[y]; });
     for (std::size_t pi : places) {
       const Place& p = a.places[pi];
       const PagePoint at = on_page(as_vec<D>(p.point), view);
       const double size_factor = p.kind == "joint" ? 1.6 : p.kind == "seam" ? 1.4 : 1.0;
-      d.marks.push_back({at, place_title(a, p, rank[pi]), std::string("mark ") + level_class(p.joint.G), size_factor});
-      if (label_all || p.kind == "joint") d.labels.push_back({at, fmt::format("#{}", rank[pi]), "label"});
+      d.marks.push_back({at, place_title(a, p, rank[pi]),
+                         std::string("mark ") + level_class(p.joint.G), size_factor});
+      if (label_all || p.kind == "joint")
+        d.labels.push_back({at, fmt::format("#{}", rank[pi]), "label"});
     }
-    out += fmt::format("<div class=\"view view-{}\">\n", view_name(view)) + svg_drawing(d, svg) + "</div>\n";
+    out += fmt::format("<div class=\"view view-{}\">\n", view_name(view)) + svg_drawing(d, svg) +
+           "</div>\n";
   }
   return out + "</div>\n";
 }
@@ -271,21 +309,27 @@ std::string views_html(const FileCurves<D>& fc, const DocumentContinuity& a, con
 // K rel: |K out - K in| / max |K| (G2's criterion); dK/ds rel: G3's (joint_continuity.hpp).
 std::string place_header(const std::string& units) {
   const std::string per = units.empty() ? std::string() : " (1/" + esc(units) + ")";
-  return "<tr><th>#</th><th>G</th><th>C</th><th class=\"text\">kind</th><th class=\"text\">place</th>"
+  return "<tr><th>#</th><th>G</th><th>C</th><th class=\"text\">kind</th><th "
+         "class=\"text\">place</th>"
          "<th class=\"text\">wire</th><th>gap</th><th>angle&#176;</th>"
-         "<th>speed</th><th>&#954; in" + per + "</th><th>&#954; out" + per +
+         "<th>speed</th><th>&#954; in" +
+         per + "</th><th>&#954; out" + per +
          "</th><th>K rel</th><th>dK/ds rel</th><th class=\"text\">reason</th></tr>\n";
 }
 
-std::string place_row(const DocumentContinuity& a, const Place& p, std::size_t rank, const std::string& wire) {
+std::string place_row(const DocumentContinuity& a, const Place& p, std::size_t rank,
+                      const std::string& wire) {
   const JointContinuity& j = p.joint;
   const auto k = [&](double x) { return j.curvature_measured ? value(x) : std::string("&#8211;"); };
   return fmt::format(
-      "<tr class=\"{}\"><td>{}</td><td class=\"g\">{}</td><td>{}</td><td class=\"text\">{}</td><td class=\"name\">{}</td>"
+      "<tr class=\"{}\"><td>{}</td><td class=\"g\">{}</td><td>{}</td><td class=\"text\">{}</td><td "
+      "class=\"name\">{}</td>"
       "<td class=\"text\">{}</td>"
-      "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"reason\">{}</td></tr>\n",
-      level_class(j.G), rank, level_name(j.G), c_name(j.C), p.kind, esc(place_name(a, p)), esc(wire), value(j.gap, "{:.3g}"),
-      angle(j.angle_deg), j.speed_ratio ? value(*j.speed_ratio) : std::string("&#8211;"), k(j.curvature_in),
+      "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td "
+      "class=\"reason\">{}</td></tr>\n",
+      level_class(j.G), rank, level_name(j.G), c_name(j.C), p.kind, esc(place_name(a, p)),
+      esc(wire), value(j.gap, "{:.3g}"), angle(j.angle_deg),
+      j.speed_ratio ? value(*j.speed_ratio) : std::string("&#8211;"), k(j.curvature_in),
       k(j.curvature_out), k(j.curvature_vector_rel), k(j.curvature_rate_rel), esc(j.reason));
 }
 
@@ -297,7 +341,8 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
   // Worst first, as analyze's table: the rank labels the marks.
   std::vector<std::size_t> order(a.places.size()), rank(a.places.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
   for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = r + 1;
   std::vector<std::string> wire_of(a.places.size());
   for (const auto& w : a.wires)
@@ -309,15 +354,16 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
   for (const auto& w : a.wires) {
     Panel panel{"wire " + w.name, {}, {}, w.places};
     for (std::size_t c : w.curves)
-      if (std::find(panel.curves.begin(), panel.curves.end(), c) == panel.curves.end()) panel.curves.push_back(c);
+      if (std::find(panel.curves.begin(), panel.curves.end(), c) == panel.curves.end())
+        panel.curves.push_back(c);
     for (std::size_t c : w.curves) in_wire[c] = true;
     const Counts n = counts(a, w.places);
     const auto worst = worst_of(a, w.places);
-    panel.summary = fmt::format("{}, {}: {}, {}, {}. {}{}", w.closed ? "closed" : "open", plural(w.curves.size(), "curve"),
-                                plural(n.joints, "joint"), plural(n.knots, "knot"), plural(n.seams, "seam"),
-                                level_chips(n),
-                                worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
-                                      : std::string());
+    panel.summary = fmt::format(
+        "{}, {}: {}, {}, {}. {}{}", w.closed ? "closed" : "open", plural(w.curves.size(), "curve"),
+        plural(n.joints, "joint"), plural(n.knots, "knot"), plural(n.seams, "seam"), level_chips(n),
+        worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
+              : std::string());
     panels.push_back(std::move(panel));
   }
   for (std::size_t c = 0; c < a.names.size(); ++c) {
@@ -328,10 +374,11 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     const Counts n = counts(a, panel.places);
     const auto worst = worst_of(a, panel.places);
     const BSpline<D>& b = fc.curves[c];
-    panel.summary = fmt::format("degree {}, {}, {}{}. {}{}", b.degree(), plural(b.poles().size(), "pole"),
-                                plural(n.knots, "interior knot"), n.seams > 0 ? ", closed" : "", level_chips(n),
-                                worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
-                                      : std::string());
+    panel.summary = fmt::format(
+        "degree {}, {}, {}{}. {}{}", b.degree(), plural(b.poles().size(), "pole"),
+        plural(n.knots, "interior knot"), n.seams > 0 ? ", closed" : "", level_chips(n),
+        worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
+              : std::string());
     panels.push_back(std::move(panel));
   }
 
@@ -345,8 +392,9 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     };
     std::vector<std::size_t> by_rank(panels.size());
     for (std::size_t k = 0; k < by_rank.size(); ++k) by_rank[k] = k;
-    std::stable_sort(by_rank.begin(), by_rank.end(),
-                     [&](std::size_t x, std::size_t y) { return worst_rank(panels[x]) < worst_rank(panels[y]); });
+    std::stable_sort(by_rank.begin(), by_rank.end(), [&](std::size_t x, std::size_t y) {
+      return worst_rank(panels[x]) < worst_rank(panels[y]);
+    });
     std::vector<bool> kept(panels.size(), false);
     for (std::size_t k = 0; k < o.max_panels; ++k) kept[by_rank[k]] = true;
     std::vector<Panel> chosen;
@@ -359,29 +407,37 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
   const Counts all = counts(a, order);
   const ContinuityTolerances& t = f.tolerances;
   std::string out = fmt::format("<section class=\"file\">\n<h2>{}</h2>\n", esc(f.file));
+  out += fmt::format("<p class=\"summary\">{} {}, {}, {}D, in {}: {} ({}, {}, {}). {}</p>\n",
+                     a.names.size(), a.names.size() == 1 ? "curve" : "curves",
+                     plural(a.wires.size(), "wire"), D,
+                     esc(doc.units.empty() ? std::string("unstated units") : doc.units),
+                     plural(order.size(), "place"), plural(all.joints, "joint"),
+                     plural(all.knots, "knot"), plural(all.seams, "seam"), level_chips(all));
   out += fmt::format(
-      "<p class=\"summary\">{} {}, {}, {}D, in {}: {} ({}, {}, {}). {}</p>\n",
-      a.names.size(), a.names.size() == 1 ? "curve" : "curves", plural(a.wires.size(), "wire"), D,
-      esc(doc.units.empty() ? std::string("unstated units") : doc.units), plural(order.size(), "place"),
-      plural(all.joints, "joint"), plural(all.knots, "knot"), plural(all.seams, "seam"), level_chips(all));
-  out += fmt::format(
-      "<p class=\"tolerances\">Tolerances{}: position {:.3g} {}, angle {:.4g}&#176;, curvature {:.3g}%, "
+      "<p class=\"tolerances\">Tolerances{}: position {:.3g} {}, angle {:.4g}&#176;, curvature "
+      "{:.3g}%, "
       "derivatives {:.3g} (relative).</p>\n",
-      o.preset.empty() ? std::string() : " (" + esc(o.preset) + ")", t.position, esc(doc.units), t.angle_deg,
-      100 * t.curvature, t.derivative);
+      o.preset.empty() ? std::string() : " (" + esc(o.preset) + ")", t.position, esc(doc.units),
+      t.angle_deg, 100 * t.curvature, t.derivative);
   if (!a.wires.empty()) {
-    out += "<table class=\"wires\">\n<tr><th>wire</th><th></th><th>curves</th><th>joints</th><th>knots</th><th>seams</th>"
-           "<th>worst</th><th>worst place</th><th>levels</th></tr>\n";
+    out +=
+        "<table "
+        "class=\"wires\">\n<tr><th>wire</th><th></th><th>curves</th><th>joints</th><th>knots</"
+        "th><th>seams</th>"
+        "<th>worst</th><th>worst place</th><th>levels</th></tr>\n";
     for (const auto& w : a.wires) {
       const Counts n = counts(a, w.places);
       const auto worst = worst_of(a, w.places);
       const int g = worst ? a.places[*worst].joint.G : 3;
       out += fmt::format(
-          "<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"g {}\">{}</td>"
+          "<tr><td "
+          "class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td "
+          "class=\"g {}\">{}</td>"
           "<td>{}</td><td>{}</td></tr>\n",
           esc(w.name), w.closed ? "closed" : "open", w.curves.size(), n.joints, n.knots, n.seams,
           worst ? level_class(g) : "", worst ? level_name(g) : std::string("&#8211;"),
-          worst ? fmt::format("#{} {}", rank[*worst], esc(place_name(a, a.places[*worst]))) : std::string(),
+          worst ? fmt::format("#{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
+                : std::string(),
           level_chips(n));
     }
     out += "</table>\n";
@@ -391,33 +447,41 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     Panel overview{"every curve", {}, {}, order};
     for (std::size_t c = 0; c < a.names.size(); ++c) overview.curves.push_back(c);
     std::string caption;
-    const std::string views = views_html(fc, a, overview, rank, false, false, id + "-all", o.overview_height_px, doc.units, o, caption);
-    out += "<div class=\"panel\">\n<h3>Every curve</h3>\n<p class=\"caption\">The places coloured by the G they reach, "
-           "joints large and labelled by their rank in the table; " +
-           caption + ".</p>\n" + views + "</div>\n";
+    const std::string views = views_html(fc, a, overview, rank, false, false, id + "-all",
+                                         o.overview_height_px, doc.units, o, caption);
+    out +=
+        "<div class=\"panel\">\n<h3>Every curve</h3>\n<p class=\"caption\">The places coloured by "
+        "the G they reach, "
+        "joints large and labelled by their rank in the table; " +
+        caption + ".</p>\n" + views + "</div>\n";
   }
   for (std::size_t k = 0; k < panels.size(); ++k) {
     std::string caption;
     const std::string views =
-        views_html(fc, a, panels[k], rank, true, true, fmt::format("{}-p{}", id, k), o.panel_height_px, doc.units, o,
-                   caption);
-    out += "<div class=\"panel\">\n<h3>" + esc(panels[k].heading) + "</h3>\n<p class=\"summary\">" + panels[k].summary +
-           "</p>\n<p class=\"caption\">" + caption + ".</p>\n" + views + "</div>\n";
+        views_html(fc, a, panels[k], rank, true, true, fmt::format("{}-p{}", id, k),
+                   o.panel_height_px, doc.units, o, caption);
+    out += "<div class=\"panel\">\n<h3>" + esc(panels[k].heading) + "</h3>\n<p class=\"summary\">" +
+           panels[k].summary + "</p>\n<p class=\"caption\">" + caption + ".</p>\n" + views +
+           "</div>\n";
   }
   if (left_out > 0)
-    out += fmt::format("<p class=\"caption\">{} more wires and curves, whose worst places are better, are drawn in the "
-                       "overview only; their places are in the table.</p>\n",
-                       left_out);
+    out += fmt::format(
+        "<p class=\"caption\">{} more wires and curves, whose worst places are better, are drawn "
+        "in the "
+        "overview only; their places are in the table.</p>\n",
+        left_out);
   out += "<h3>Every place, worst first</h3>\n<div class=\"scroll\">\n<table class=\"places\">\n" +
          place_header(doc.units);
-  for (std::size_t r = 0; r < order.size(); ++r) out += place_row(a, a.places[order[r]], r + 1, wire_of[order[r]]);
+  for (std::size_t r = 0; r < order.size(); ++r)
+    out += place_row(a, a.places[order[r]], r + 1, wire_of[order[r]]);
   out += "</table>\n</div>\n</section>\n";
   return out;
 }
 
 // The page's style sheet; the drawings' own rules for the marks and combs too (inline, every
 // <svg>'s style sheet is the page's).
-const char* const page_css = R"(body { font: 14px/1.45 system-ui, "DejaVu Sans", sans-serif; color: #263238; margin: 0; background: #f5f7f8; }
+const char* const page_css =
+    R"(body { font: 14px/1.45 system-ui, "DejaVu Sans", sans-serif; color: #263238; margin: 0; background: #f5f7f8; }
 main { max-width: 1280px; margin: 0 auto; padding: 16px 20px 40px; }
 h1 { font-size: 24px; margin: 8px 0 4px; }
 h2 { font-size: 19px; margin: 28px 0 6px; padding-top: 12px; border-top: 2px solid #cfd8dc; font-family: monospace; }
@@ -466,7 +530,8 @@ text.label { font-weight: bold; }
 
 std::string dot(const char* level) {
   return fmt::format(
-      "<svg width=\"14\" height=\"14\" viewBox=\"0 0 14 14\"><circle class=\"mark {}\" cx=\"7\" cy=\"7\" r=\"5\"/></svg>",
+      "<svg width=\"14\" height=\"14\" viewBox=\"0 0 14 14\"><circle class=\"mark {}\" cx=\"7\" "
+      "cy=\"7\" r=\"5\"/></svg>",
       level);
 }
 
@@ -478,10 +543,14 @@ std::string legend() {
   out += dot("lv0") + " G0: a corner";
   out += dot("lvgap") + " gap: the ends do not meet";
   out += "<span>large dots: joints; small: knots; #N: rank in the table (1 is the worst)</span>";
-  out += "<span><svg width=\"34\" height=\"14\" viewBox=\"0 0 34 14\"><path class=\"tooth\" d=\"M4,13 L4,3 M10,13 L10,5 "
-         "M16,13 L16,6 M22,13 L22,5 M28,13 L28,3\"/><polyline class=\"envelope\" fill=\"none\" "
-         "points=\"4,3 10,5 16,6 22,5 28,3\"/></svg> curvature comb: teeth away from the centre of curvature, as long "
-         "as curvature &#215; scale (clipped ones orange); its envelope steps at a G2 break and kinks at a G3 break</span>";
+  out +=
+      "<span><svg width=\"34\" height=\"14\" viewBox=\"0 0 34 14\"><path class=\"tooth\" d=\"M4,13 "
+      "L4,3 M10,13 L10,5 "
+      "M16,13 L16,6 M22,13 L22,5 M28,13 L28,3\"/><polyline class=\"envelope\" fill=\"none\" "
+      "points=\"4,3 10,5 16,6 22,5 28,3\"/></svg> curvature comb: teeth away from the centre of "
+      "curvature, as long "
+      "as curvature &#215; scale (clipped ones orange); its envelope steps at a G2 break and kinks "
+      "at a G3 break</span>";
   return out + "</div>\n";
 }
 
@@ -492,18 +561,23 @@ std::string html_report(const std::vector<AnalysedFile>& files, const HtmlReport
   out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
   std::string short_names;
   for (const auto& f : files)
-    short_names += (short_names.empty() ? ": " : ", ") + std::filesystem::path(f.file).filename().string();
-  out += "<title>" + esc(o.title + short_names) + "</title>\n<style>\n" + page_css + "</style>\n</head>\n<body>\n<main>\n";
+    short_names +=
+        (short_names.empty() ? ": " : ", ") + std::filesystem::path(f.file).filename().string();
+  out += "<title>" + esc(o.title + short_names) + "</title>\n<style>\n" + page_css +
+         "</style>\n</head>\n<body>\n<main>\n";
   out += "<h1>" + esc(o.title) + "</h1>\n";
   std::string names;
   for (const auto& f : files) names += (names.empty() ? "" : ", ") + esc(f.file);
-  out += fmt::format("<p>{}: {}. The continuity at every wire joint, interior knot and seam, measured from one-sided "
-                     "derivatives (C0..C3, G0..G3); the places are coloured by the G they reach.</p>\n",
-                     plural(files.size(), "file"), names);
+  out += fmt::format(
+      "<p>{}: {}. The continuity at every wire joint, interior knot and seam, measured from "
+      "one-sided "
+      "derivatives (C0..C3, G0..G3); the places are coloured by the G they reach.</p>\n",
+      plural(files.size(), "file"), names);
   out += legend();
   for (std::size_t i = 0; i < files.size(); ++i) {
     try {
-      out += std::visit([&](const auto& doc) { return file_section(files[i], doc, i, o); }, files[i].document);
+      out += std::visit([&](const auto& doc) { return file_section(files[i], doc, i, o); },
+                        files[i].document);
     } catch (const Error& e) {
       throw Error(files[i].file + ": " + e.what());
     }

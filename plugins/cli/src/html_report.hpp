@@ -19,18 +19,18 @@ namespace castel::cli {
 
 /// One file as analyze measured it.
 struct AnalysedFile {
-  std::string file;                  ///< as given on the command line
+  std::string file;  ///< as given on the command line
   Document document;
-  ContinuityTolerances tolerances;   ///< position in the document's own unit
-  DocumentContinuity continuity;     ///< document_continuity(document, tolerances)
+  ContinuityTolerances tolerances;  ///< position in the document's own unit
+  DocumentContinuity continuity;    ///< document_continuity(document, tolerances)
 };
 
 struct HtmlReportOptions {
   std::string title = "castel analyze";
-  std::string preset;                ///< the tolerances' preset, shown beside them ("" for none)
-  double drawing_width_px = 1240;    ///< every drawing fits in this width
-  double panel_height_px = 480;      ///< and in this height (a wire's or a curve's panel)
-  double overview_height_px = 560;   ///< a file's overview
+  std::string preset;               ///< the tolerances' preset, shown beside them ("" for none)
+  double drawing_width_px = 1240;   ///< every drawing fits in this width
+  double panel_height_px = 480;     ///< and in this height (a wire's or a curve's panel)
+  double overview_height_px = 560;  ///< a file's overview
   /// Panels drawn per file at most: the wires and curves with the worst places (the page of
   /// a file with hundreds of wires stays a few MB); the others are in the overview and the table.
   std::size_t max_panels = 30;
@@ -43,6 +43,7 @@ struct HtmlReportOptions {
 /// at one scale per panel, comb_scale's 95th-percentile tooth a tenth of its size, teeth
 /// clipped at 1.5 times that (drawn orange). Throws castel::Error naming the file and the
 /// curve when a curve cannot be tessellated or combed.
-std::string html_report(const std::vector<AnalysedFile>& files, const HtmlReportOptions& options = {});
+std::string html_report(const std::vector<AnalysedFile>& files,
+                        const HtmlReportOptions& options = {});
 
 }  // namespace castel::cli
