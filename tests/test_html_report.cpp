@@ -168,6 +168,22 @@ BOOST_AUTO_TEST_CASE(panels_beyond_the_limit_are_left_out_worst_kept) {
   BOOST_TEST(unbalanced(page) == "");
 }
 
+BOOST_AUTO_TEST_CASE(planar_document_in_its_plane) {
+  // The lecture's profile (data/samples/lecture.json): 2D, one closed wire of 5 curves and a
+  // curve of its own; each drawing has the one view xy, and no buttons.
+  const Document doc =
+      json::read_document_file(std::string(CASTEL_SOURCE_DIR) + "/data/samples/lecture.json");
+  const ContinuityTolerances tol;
+  const DocumentContinuity a = document_continuity(std::get<DocumentOf<2>>(doc), tol);
+  const std::string page = html_report({{"lecture.json", doc, tol, a}});
+  BOOST_TEST(unbalanced(page) == "");
+  BOOST_TEST(occurrences(page, "<div class=\"view view-xy\">") == 3u);  // overview, wire, shoulder
+  BOOST_TEST(occurrences(page, "<svg ") == 3u + 6u);
+  BOOST_TEST(page.find("<input") == std::string::npos);
+  BOOST_TEST(page.find("2D, in mm") != std::string::npos);
+  BOOST_TEST(occurrences(page, "<tr class=\"lv") == a.places.size());
+}
+
 BOOST_AUTO_TEST_CASE(svg_drawing_inline_labels_and_segments) {
   Drawing d;
   d.polylines.push_back({"a", {{0, 0}, {100, 0}}, "curve"});
