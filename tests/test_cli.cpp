@@ -1099,3 +1099,24 @@ BOOST_AUTO_TEST_CASE(analyze_batch_survives_a_crashing_reader) {
   BOOST_TEST(all.code == 2);
   BOOST_TEST(files_of(jsonl_objects(all.out)) == std::vector<std::string>{json});
 }
+
+// analyze --html: one self-contained page beside the text, for one file and for a batch.
+BOOST_AUTO_TEST_CASE(analyze_writes_the_html_report) {
+  const std::string page = std::string(CASTEL_TEST_TMP) + "/report.html";
+  const Run one = cli("analyze --html " + page);
+  BOOST_TEST(one.code == 0, one.err);
+  BOOST_TEST(one.out.find("carbody.json: 65 places") != std::string::npos);  // the text as before
+  std::ifstream in(page);
+  const std::string html((std::istreambuf_iterator<char>(in)), {});
+  BOOST_TEST(html.rfind("<!DOCTYPE html>", 0) == 0u);
+  for (const char* name : {"boot_lid", "bonnet", "tennis_ball_seam", "shoulder_mid"})
+    BOOST_TEST(html.find(name) != std::string::npos, name);
+  BOOST_TEST(html.find("http") == std::string::npos);
+  const std::string two = std::string(CASTEL_TEST_TMP) + "/report2.html";
+  const Run batch = cli("analyze " + sample + " " + std::string(CASTEL_SOURCE_DIR) + "/data/samples/carbody.json --html " + two);
+  BOOST_TEST(batch.code == 0, batch.err);
+  std::ifstream in2(two);
+  const std::string html2((std::istreambuf_iterator<char>(in2)), {});
+  BOOST_TEST(html2.find("lecture.json") != std::string::npos);
+  BOOST_TEST(html2.find("carbody.json") != std::string::npos);
+}

@@ -1,8 +1,8 @@
-// castel analyze [FILE|DIR...] [--preset occt|class-a] [--tol-pos X] [--tol-units U] [--tol-angle DEG]
-// [--tol-curv REL] [--format text|json|jsonl] [--fail-on LEVEL] [--worst N] [--comb N]
-// [--jobs N] [--shard K/N]: the continuity at every wire joint, interior knot and seam
-// (document_continuity.hpp), worst first. A batch of files runs in parallel (batch_run.hpp),
-// each STEP, IGES or BREP file in a child process (batch_child.hpp).
+// castel analyze [FILE|DIR...] [--preset occt|class-a] [--tol-pos X] [--tol-units U]
+// [--tol-angle DEG] [--tol-curv REL] [--tol-deriv REL] [--format text|json|jsonl]
+// [--fail-on LEVEL] [--worst N] [--comb N] [--html OUT] [--jobs N] [--shard K/N]: the
+// continuity at every wire joint, interior knot and seam (document_continuity.hpp), worst
+// first; a batch in parallel, each STEP/IGES/BREP file in a child process (batch_run.hpp).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -30,6 +30,7 @@
 #include "batch_run.hpp"
 #include "commands.hpp"
 #include "document_continuity.hpp"
+#include "html_report.hpp"
 #include "input.hpp"
 
 namespace castel::cli {
@@ -45,6 +46,7 @@ struct AnalyzeOptions {
   std::string fail_on;  // "", G0..G3
   std::optional<std::size_t> worst;
   int comb = 0;  // teeth per knot span; 0: no comb data
+  std::string html;  // --html OUT: also the HTML report (html_report.hpp)
   InputOptions input;
   std::size_t jobs = 0;  // 0: default_jobs()
   std::optional<std::string> shard;
@@ -312,6 +314,9 @@ Action add_analyze(CLI::App& app) {
   sub->add_option("--comb", o->comb,
                   "json, jsonl: add each curve's curvature comb, N+1 teeth per knot span, at one scale per file")
       ->check(CLI::Range(1, 10000));
+  sub->add_option("--html", o->html,
+                  "also write a self-contained HTML page: every curve with its curvature comb, the places coloured "
+                  "by the G they reach, the table worst first");
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
   sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")->check(CLI::PositiveNumber);
   sub->add_option("--shard", o->shard,
@@ -339,15 +344,24 @@ Action add_analyze(CLI::App& app) {
     if (o->shard) files = take_shard(std::move(files), parse_shard(*o->shard));
     if (o->child && files.size() != 1) throw Error("--child: a child analyses exactly one FILE");
     const int required = o->fail_on.empty() ? -1 : o->fail_on[1] - '0';
+    // One file read and measured in this process (for its result, and for the --html page).
+    const auto measure = [&](const std::string& f) {
+      Document doc = read_input(f, o->input);
+      const std::string units = std::visit([](const auto& d) { return d.units; }, doc);
+      ContinuityTolerances tol = tolerances(*o);
+      tol.position = position_in_document_units(tol.position, o->tol_units, units, f);
+      DocumentContinuity a = std::visit([&](const auto& d) { return document_continuity(d, tol); }, doc);
+      return AnalysedFile{f, std::move(doc), tol, std::move(a)};
+    };
     // One file in this process: its text or its JSON object, and whether it is below --fail-on.
     const auto analyse_here = [&](const std::string& f) {
       FileResult r;
       r.file = f;
-      const Document doc = read_input(f, o->input);
+      const AnalysedFile measured = measure(f);
+      const Document& doc = measured.document;
       const std::string units = std::visit([](const auto& d) { return d.units; }, doc);
-      ContinuityTolerances tol = tolerances(*o);
-      tol.position = position_in_document_units(tol.position, o->tol_units, units, f);
-      const DocumentContinuity a = std::visit([&](const auto& d) { return document_continuity(d, tol); }, doc);
+      const ContinuityTolerances& tol = measured.tolerances;
+      const DocumentContinuity& a = measured.continuity;
       for (const auto& p : a.places) r.below_fail_on = r.below_fail_on || p.joint.G < required;
       std::vector<std::size_t> order(a.places.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -470,6 +484,14 @@ Action add_analyze(CLI::App& app) {
       for (const auto& r : results)
         if (r.error.empty()) out_files.push_back(r.json);
       write_output("", nlohmann::json{{"files", std::move(out_files)}}.dump(2) + "\n");
+    }
+    // The page draws the measured curves, so the files analysed are measured again here (a
+    // batch's children return only their text or JSON); a file that failed is left out.
+    if (!o->html.empty()) {
+      std::vector<AnalysedFile> report;
+      for (const auto& r : results)
+        if (r.error.empty() && !r.file.empty()) report.push_back(measure(r.file));
+      write_output(o->html, html_report(report, {.title = "castel analyze", .preset = o->preset}));
     }
     return unreadable ? 2 : failed ? 1 : 0;
   };
