@@ -1120,3 +1120,16 @@ BOOST_AUTO_TEST_CASE(analyze_writes_the_html_report) {
   BOOST_TEST(html2.find("lecture.json") != std::string::npos);
   BOOST_TEST(html2.find("carbody.json") != std::string::npos);
 }
+
+// Every subcommand's --help ends with an example (issue 8's usability).
+BOOST_AUTO_TEST_CASE(every_subcommand_has_an_example) {
+  for (const char* command : {"info", "eval", "convert", "fit", "analyze", "tessellate", "sample"}) {
+    const Run h = cli(std::string(command) + " --help");
+    BOOST_TEST(h.code == 0, command);
+    BOOST_TEST(h.out.find("Example") != std::string::npos, command << ": " << h.out);
+    BOOST_TEST(h.out.find(std::string("castel ") + command) != std::string::npos, command);
+  }
+#if CASTEL_TEST_WITH_VERIFY
+  BOOST_TEST(cli("verify --help").out.find("castel verify --random") != std::string::npos);
+#endif
+}

@@ -125,6 +125,10 @@ Action add_convert(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* sub = app.add_subcommand(
       "convert", "Write every curve in its canonical form: one B-spline each, or Bezier pieces");
+  sub->footer(
+      "Examples:\n"
+      "  castel convert part.stp part.json             # one B-spline per edge, wires kept\n"
+      "  castel convert profile.json out.igs --to bezier");
   sub->add_option("IN", o->input, "curve document (.json), STEP, IGES or BREP file")->required();
   sub->add_option("OUT", o->output,
                   "output curve document (.json; '-' for standard output) or STEP, IGES, BREP file")

@@ -121,6 +121,10 @@ std::string as_csv(const std::vector<CurveSamples>& all, int derivs, int dim) {
 Action add_eval(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* sub = app.add_subcommand("eval", "Evaluate curves: points and derivatives at given parameters");
+  sub->footer(
+      "Examples:\n"
+      "  castel eval data/samples/lecture.json --n 5 --derivs 2 --curve hood\n"
+      "  castel eval part.igs --at 0,0.5,1 --curve 12 --format csv");
   sub->add_option("FILE", o->file, "curve document (.json), STEP, IGES or BREP file")->required();
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
   auto* at = sub->add_option("--at", o->at, "parameters, comma-separated: --at 0,0.5,1")->delimiter(',');

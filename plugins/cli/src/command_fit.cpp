@@ -75,6 +75,10 @@ Action add_fit(CLI::App& app) {
   auto o = std::make_shared<FitOptions>();
   CLI::App* sub = app.add_subcommand(
       "fit", "Fit a B-spline to points: interpolation, a number of poles, or a tolerance");
+  sub->footer(
+      "Examples:\n"
+      "  castel fit points.csv --degree 3 --tol 0.01 -o fit.json\n"
+      "  castel fit points.json --interpolate --parametrization centripetal -o fit.json");
   sub->add_option("POINTS", o->points, "points: .csv (x,y[,z] per line, optional header with t) or .json")
       ->required();
   sub->add_option("--degree", o->degree, "degree (default 3)")->check(CLI::Range(1, 25));

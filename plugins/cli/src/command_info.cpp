@@ -121,6 +121,10 @@ Action add_info(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto options = std::make_shared<InputOptions>();
   CLI::App* sub = app.add_subcommand("info", "Describe the curves and wires of each file");
+  sub->footer(
+      "Examples:\n"
+      "  castel info data/samples/carbody.json\n"
+      "  castel info part.stp            # curves by OCCT type, every curve, wires, unit, OCCT's messages");
   sub->add_option("FILE", *files, "curve documents (.json), STEP, IGES or BREP files")->required();
   sub->add_flag("--raw", options->raw, "read STEP and IGES without OCCT's shape healing");
   return [files, options]() {

@@ -410,6 +410,10 @@ Action add_verify(CLI::App& app) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* sub = app.add_subcommand(
       "verify", "Check the kernel and OCCT against exact arithmetic (CGAL) on the files' curves or random ones");
+  sub->footer(
+      "Examples:\n"
+      "  castel verify --random 100 --seed 1\n"
+      "  castel verify part.stp --format json");
   sub->add_option("FILE", o->files, "curve documents (.json), STEP, IGES or BREP files");
   sub->add_option("--random", o->random, "N random B-splines (degree 1..25, rational or not, 2D and 3D)")
       ->check(CLI::Range(0, 1000000));
