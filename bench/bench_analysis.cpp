@@ -108,23 +108,11 @@ void analyse_chains(const castel::occt::Model& m, Counts& c) {
   }
 }
 
-// tests/test_occt_continuity.cpp's analyse: knots and seams curve by curve, then the wires.
+// tests/test_occt_continuity.cpp's analyse: every knot and seam, then the wires.
 Counts analyse(const castel::occt::Model& m) {
   Counts c;
-  for (const auto& mc : m.curves) {
-    for (const auto& k : castel::knot_continuity(mc.curve)) {
-      ++c.knots;
-      count(k.joint, c);
-      if (k.multiplicity >= mc.curve.degree()) {
-        ++c.c0_knots;
-        c.c0_knots_g1 += k.joint.G >= 1;
-      }
-    }
-    if (const auto s = castel::seam_continuity(mc.curve)) {
-      ++c.seams;
-      count(*s, c);
-    }
-  }
+  analyse_knots(m, c);
+  analyse_seams(m, c);
   analyse_chains(m, c);
   return c;
 }
@@ -271,7 +259,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::printf("%d files; analysis above 20%% of OCCT's reading on %d; worst %.1f%% (%s)\n", files, over,
                 100 * worst, worst_file.c_str());
     std::printf("analysed: %d joints, %d knots, %d seams; G1 %d, G2 %d; %d with non-finite values "
-                "(all 40 files: 13196, 14475, 170; G1 16319, G2 13930; 0)\n",
+                "(all 40 files, as test_occt_continuity records: 13196, 14475, 170; G1 16321, G2 14037; 0)\n",
                 total.joints, total.knots, total.seams, total.g1, total.g2, total.not_finite);
   }
 };

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "castel/bezier_subdivision.hpp"
+
 namespace castel {
 
 namespace {
@@ -142,15 +144,7 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
                              int depth) {
   const double whole = chord_deviation_bound<D>(h, A, B);
   if (whole <= refine_above || depth <= 0 || h.size() < 3) return whole;
-  // de Casteljau at 1/2: the left half's poles are the triangle's first column, the right
-  // half's its last diagonal.
-  const std::size_t n = h.size() - 1;
-  std::vector<Vec<D + 1>> left(h.begin(), h.end()), right(h.size());
-  right[n] = left[n];
-  for (std::size_t r = 1; r <= n; ++r) {
-    for (std::size_t i = n; i >= r; --i) left[i] = 0.5 * (left[i - 1] + left[i]);
-    right[n - r] = left[n];
-  }
+  const auto [left, right] = detail::de_casteljau_split(std::vector<Vec<D + 1>>(h.begin(), h.end()), 0.5);
   const double halves = std::max(chord_deviation_bound<D>(std::span<const Vec<D + 1>>(left), A, B, refine_above, depth - 1),
                                  chord_deviation_bound<D>(std::span<const Vec<D + 1>>(right), A, B, refine_above, depth - 1));
   return std::min(whole, halves);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "castel/bounding_box.hpp"
+#include "castel/bezier_subdivision.hpp"
 #include "castel/bspline_decomposition.hpp"
 #include "castel/chord_deviation.hpp"
 #include "castel/error.hpp"
@@ -40,6 +41,18 @@ Vec<D> project(const Vec<D + 1>& h) {
 // C, C' and C'' with respect to the piece's own u, in plain double (for N*; the certificate
 // and the vertices do not use these): de Casteljau down to three homogeneous points, their
 // quadratic's derivatives, and the quotient rule.
+// C, C' and C'' from the homogeneous A = (w C, w) and its derivatives A', A'' (the
+// quotient rule, The NURBS Book eq. 4.8): C' = (A' - w' C) / w, C'' = (A'' - 2 w' C' - w'' C) / w.
+template <int D>
+std::array<Vec<D>, 3> quotient_rule(const Vec<D + 1>& a, const Vec<D + 1>& a1, const Vec<D + 1>& a2) {
+  const std::size_t w = static_cast<std::size_t>(D);
+  const Vec<D> c = project<D>(a);
+  Vec<D> d1, d2;
+  for (std::size_t k = 0; k < w; ++k) d1[k] = (a1[k] - a1[w] * c[k]) / a[w];
+  for (std::size_t k = 0; k < w; ++k) d2[k] = (a2[k] - 2 * a1[w] * d1[k] - a2[w] * c[k]) / a[w];
+  return {c, d1, d2};
+}
+
 template <int D>
 std::array<Vec<D>, 3> piece_derivatives(const std::vector<Vec<D + 1>>& h, double u) {
   const std::size_t n = h.size() - 1;
@@ -57,12 +70,7 @@ std::array<Vec<D>, 3> piece_derivatives(const std::vector<Vec<D + 1>>& h, double
     a1 = dn * (r - l);
     a2 = dn * (dn - 1) * (q[2] - 2.0 * q[1] + q[0]);
   }
-  const std::size_t w = static_cast<std::size_t>(D);
-  const Vec<D> c = project<D>(a);
-  Vec<D> d1, d2;
-  for (std::size_t k = 0; k < w; ++k) d1[k] = (a1[k] - a1[w] * c[k]) / a[w];
-  for (std::size_t k = 0; k < w; ++k) d2[k] = (a2[k] - 2 * a1[w] * d1[k] - a2[w] * c[k]) / a[w];
-  return {c, d1, d2};
+  return quotient_rule<D>(a, a1, a2);
 }
 
 // sqrt(curvature) |C'|: the density of N* (sqrt(k) ds) per unit of u.
@@ -138,14 +146,10 @@ std::vector<Vec<D>> hodograph_numerator(const std::vector<Vec<D + 1>>& h) {
   // (w_i d_j - dw_j A_i).
   const std::size_t m = 2 * n - 1;
   std::vector<Vec<D>> out(m + 1);
-  const auto binomial = [](std::size_t a, std::size_t b) {
-    double r = 1;
-    for (std::size_t i = 1; i <= b; ++i) r = r * static_cast<double>(a - b + i) / static_cast<double>(i);
-    return r;
-  };
+  const auto c = [](std::size_t a, std::size_t b) { return binomial(static_cast<int>(a), static_cast<int>(b)); };
   for (std::size_t i = 0; i <= n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      const double f = binomial(n, i) * binomial(n - 1, j) / binomial(m, i + j);
+      const double f = c(n, i) * c(n - 1, j) / c(m, i + j);
       for (std::size_t k = 0; k < w; ++k) out[i + j][k] += f * (h[i][w] * d[j][k] - d[j][w] * h[i][k]);
     }
   return out;
@@ -164,14 +168,9 @@ void find_zeros(std::vector<Vec<D>> q, double a, double b, double size, int dept
     zeros.push_back(0.5 * (a + b));
     return;
   }
-  std::vector<Vec<D>> right = q;
-  const std::size_t n = q.size() - 1;
-  for (std::size_t r = 1; r <= n; ++r)
-    for (std::size_t i = n; i >= r; --i) q[i] = 0.5 * (q[i - 1] + q[i]);
-  for (std::size_t r = 1; r <= n; ++r)
-    for (std::size_t i = 0; i + r <= n; ++i) right[i] = 0.5 * (right[i] + right[i + 1]);
+  auto [left, right] = detail::de_casteljau_split(std::move(q), 0.5);
   const double m = 0.5 * (a + b);
-  find_zeros<D>(std::move(q), a, m, size, depth + 1, zeros);
+  find_zeros<D>(std::move(left), a, m, size, depth + 1, zeros);
   find_zeros<D>(std::move(right), m, b, size, depth + 1, zeros);
 }
 
@@ -290,11 +289,7 @@ struct Tessellator {
     const double span = p.last - f.a;
     if (r.size() < 3 || !(span > 0)) return span;
     const double n = static_cast<double>(r.size() - 1);
-    const std::size_t w = static_cast<std::size_t>(D);
-    const Vec<D + 1> a1 = n * (r[1] - r[0]), a2 = n * (n - 1) * (r[2] - 2.0 * r[1] + r[0]);
-    Vec<D> d1, d2;
-    for (std::size_t k = 0; k < w; ++k) d1[k] = (a1[k] - a1[w] * f.A[k]) / r[0][w];
-    for (std::size_t k = 0; k < w; ++k) d2[k] = (a2[k] - 2 * a1[w] * d1[k] - a2[w] * f.A[k]) / r[0][w];
+    const auto [c, d1, d2] = quotient_rule<D>(r[0], n * (r[1] - r[0]), n * (n - 1) * (r[2] - 2.0 * r[1] + r[0]));
     const double speed2 = dot(d1, d1), across = cross_norm(d1, d2);
     if (!(across > 0 && speed2 > 0)) return span;
     // k |C'|^2 = |C' x C''| / |C'|: dv = sqrt(8 aim |C'| / |C' x C''|).
