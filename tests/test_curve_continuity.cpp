@@ -135,6 +135,9 @@ BOOST_AUTO_TEST_CASE(chains_respect_orientation) {
   const auto loop = chain_continuity<2>({{&first, false}, {&second, true}}, true);
   BOOST_TEST_REQUIRE(loop.size() == 2u);
   BOOST_TEST(loop[1].gap == 2.0);
+  BOOST_TEST(!chain_ends_meet<2>({{&first, false}, {&second, true}}, 1.0));
+  BOOST_TEST(chain_ends_meet<2>({{&first, false}, {&second, true}}, 2.0));
+  BOOST_TEST(chain_ends_meet<2>({{&first, false}, {&first, true}}, 0.0));  // out and back
   // Into itself reversed: a cusp, 180 degrees.
   const auto back = chain_continuity<2>({{&first, false}, {&first, true}}, false);
   BOOST_TEST(back[0].angle_deg == 180.0);

@@ -44,6 +44,18 @@ double end_parameter(const ChainLink<D>& link, bool at_end) {
   return at_end != link.reversed ? d.last : d.first;
 }
 
+/// Whether the chain's last link ends where its first one starts, within `tolerance` (the
+/// closure of a wire that does not say whether it is closed), each end one-sided.
+template <int D>
+bool chain_ends_meet(const std::vector<ChainLink<D>>& links, double tolerance) {
+  if (links.empty()) return false;
+  const auto end_point = [](const ChainLink<D>& link, bool at_end) {
+    return link.curve->evaluate(end_parameter(link, at_end), Extrapolation::error,
+                                at_end != link.reversed ? Side::left : Side::right);
+  };
+  return distance(end_point(links.back(), true), end_point(links.front(), false)) <= tolerance;
+}
+
 /// The joint from link i to link i + 1 (i = 0 .. n-2), and from the last to the first when
 /// `closed`: the end of each (its start when reversed) into the start of the next.
 template <int D>

@@ -113,12 +113,8 @@ TessellatedDocument<D> tessellate_document(const DocumentOf<D>& doc, const Tesse
       forward.push_back(out.curves[chains[w][i]].polyline);
     }
     if (links.empty()) continue;
-    const auto end_point = [](const ChainLink<D>& link, bool at_end) {
-      return link.curve->evaluate(end_parameter(link, at_end), Extrapolation::error, at_end != link.reversed ? Side::left : Side::right);
-    };
     // As analyze decides: what the document says, else whether the ends meet (here within the tolerance).
-    const bool closed =
-        doc.wires[w].closed.value_or(distance(end_point(links.back(), true), end_point(links.front(), false)) <= c.tol);
+    const bool closed = doc.wires[w].closed.value_or(chain_ends_meet(links, c.tol));
     out.wires.push_back({doc.wires[w].name.empty() ? std::to_string(w) : doc.wires[w].name, chains[w],
                          join_tessellations(links, std::move(forward), closed, c.tol)});
   }

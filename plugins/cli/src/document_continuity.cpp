@@ -35,11 +35,7 @@ DocumentContinuity document_continuity(const DocumentOf<D>& doc, const Continuit
     const auto& rev = doc.wires[w].reversed;
     std::vector<ChainLink<D>> links;
     for (std::size_t i = 0; i < idx.size(); ++i) links.push_back({&curves[idx[i]], !rev.empty() && rev[i]});
-    const auto end_point = [&](const ChainLink<D>& link, bool at_end) {
-      return link.curve->evaluate(end_parameter(link, at_end));
-    };
-    const bool closed = doc.wires[w].closed.value_or(
-        distance(end_point(links.back(), true), end_point(links.front(), false)) <= tol.position);
+    const bool closed = doc.wires[w].closed.value_or(chain_ends_meet(links, tol.position));
     WireContinuity wire{doc.wires[w].name.empty() ? std::to_string(w) : doc.wires[w].name, idx, closed, {}};
     // One curve: its seam, when it has one, is the closing place (not measured twice).
     const bool seam_closes = idx.size() == 1 && std::any_of(places_of_curve[idx[0]].begin(), places_of_curve[idx[0]].end(),
