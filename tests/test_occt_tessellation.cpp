@@ -49,6 +49,19 @@ bool same_bits(const Vec<D>& a, const Vec<D>& b) {
   return true;
 }
 
+// Vertex i is the curve's point (tessellation.hpp): the kernel's own at a forced vertex, bit
+// for bit, elsewhere within 4 (degree + 2) ulps of the largest coordinate (de Casteljau on
+// the Bézier pieces against the compensated evaluate).
+template <int D>
+bool vertex_on_curve(const BSpline<D>& c, const Tessellation<D>& t, std::size_t i) {
+  const Vec<D> p = c.evaluate(t.params[i]);
+  if (std::binary_search(t.forced.begin(), t.forced.end(), i)) return same_bits(t.points[i], p);
+  double coordinate = 0;
+  for (const auto& q : c.poles())
+    for (double x : q.c) coordinate = std::max(coordinate, std::abs(x));
+  return distance(t.points[i], p) <= 4.0 * (c.degree() + 2) * std::numeric_limits<double>::epsilon() * coordinate;
+}
+
 // ---------------------------------------------------------------------------------------
 // The true deviation of a chord, measured without the certificate: the largest distance from
 // the curve over [t0, t1] to the segment a b (the chord, not its line: a curve that runs past
@@ -364,10 +377,10 @@ Figures castel_on_real_edges(double rel_tol, std::size_t& remeasured) {
     bool increasing = true, on_curve = true;
     for (std::size_t i = 0; i < n; ++i) {
       increasing = increasing && (i == 0 || t.params[i] > t.params[i - 1]);
-      on_curve = on_curve && same_bits(t.points[i], c.evaluate(t.params[i]));
+      on_curve = on_curve && vertex_on_curve(c, t, i);
     }
     BOOST_TEST(increasing, at << ": params increasing");
-    BOOST_TEST(on_curve, at << ": points equal to evaluate(params) bit for bit");
+    BOOST_TEST(on_curve, at << ": points on the curve");
     for (const double u : e.c0_knots)
       BOOST_TEST(std::binary_search(t.params.begin(), t.params.end(), u), at << ": C0 knot " << u << " a vertex");
     BOOST_TEST(t.max_deviation == *std::max_element(t.deviation_bounds.begin(), t.deviation_bounds.end()), at);
@@ -523,7 +536,7 @@ Checked<D> checked(const BSpline<D>& c, TessellationOptions options, const std::
   const auto curve_at = [&](double u) { return c.evaluate(u); };
   for (std::size_t i = 0; i < n; ++i) {
     if (i > 0) BOOST_TEST(t.params[i] > t.params[i - 1], what << ": params[" << i << "]");
-    BOOST_TEST(same_bits(t.points[i], c.evaluate(t.params[i])), what << ": points[" << i << "]");
+    BOOST_TEST(vertex_on_curve(c, t, i), what << ": points[" << i << "]");
   }
   for (const auto& [u, m] : c.interior_knots())
     if (m >= c.degree()) BOOST_TEST(std::binary_search(t.params.begin(), t.params.end(), u), what << ": knot " << u);

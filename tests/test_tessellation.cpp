@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -43,6 +44,26 @@ void check_certified(const BSpline<D>& c, const Tessellation<D>& t, double tol) 
   BOOST_TEST(t.max_deviation == *std::max_element(t.deviation_bounds.begin(), t.deviation_bounds.end()));
 }
 
+// The vertices are the curve's points: at the forced vertices the kernel's own (evaluate,
+// bit for bit), elsewhere de Casteljau on the Bézier pieces, which may differ from evaluate
+// by rounding. The header's "a few ulps of the largest coordinate" is checked as 4 (degree + 2)
+// ulps (3.4 at most measured on these curves).
+template <int D>
+double check_on_curve(const BSpline<D>& c, const Tessellation<D>& t) {
+  double coordinate = 0;
+  for (const auto& p : c.poles())
+    for (double x : p.c) coordinate = std::max(coordinate, std::abs(x));
+  const double ulp = std::numeric_limits<double>::epsilon() * coordinate;
+  double worst = 0;
+  for (std::size_t i = 0; i < t.params.size(); ++i) {
+    const Vec<D> p = c.evaluate(t.params[i], Extrapolation::error, i + 1 == t.params.size() ? Side::left : Side::right);
+    if (std::binary_search(t.forced.begin(), t.forced.end(), i)) BOOST_TEST((t.points[i] == p), "forced vertex " << i);
+    worst = std::max(worst, distance(t.points[i], p) / ulp);
+  }
+  BOOST_TEST(worst <= 4.0 * (c.degree() + 2));
+  return worst;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(random_curves_are_certified_with_close_to_the_fewest_points) {
@@ -52,6 +73,7 @@ BOOST_AUTO_TEST_CASE(random_curves_are_certified_with_close_to_the_fewest_points
   // forced vertices is the floor).
   std::mt19937 rng(613);
   std::vector<double> ratios;
+  double worst_ulps = 0;
   for (int trial = 0; trial < 120; ++trial) {
     test::RandomBSpline o;
     o.rational = trial % 3 == 0;
@@ -62,8 +84,7 @@ BOOST_AUTO_TEST_CASE(random_curves_are_certified_with_close_to_the_fewest_points
     const double tol = 1e-3 * size;
     const auto t = tessellate(c, {tol});
     check_certified(c, t, tol);
-    for (std::size_t i = 0; i < t.params.size(); ++i)
-      BOOST_TEST((t.points[i] == c.evaluate(t.params[i], Extrapolation::error, i + 1 == t.params.size() ? Side::left : Side::right)));
+    worst_ulps = std::max(worst_ulps, check_on_curve(c, t));
     const double star = optimal_segment_count(c, tol);
     const auto n = static_cast<double>(t.params.size() - 1);
     BOOST_TEST(n <= 1.5 * star + static_cast<double>(t.forced.size()) + 1);
@@ -73,7 +94,7 @@ BOOST_AUTO_TEST_CASE(random_curves_are_certified_with_close_to_the_fewest_points
   BOOST_TEST_REQUIRE(ratios.size() >= 20u);
   BOOST_TEST_MESSAGE("N / N* without forced vertices inside, over " << ratios.size() << " curves: median "
                                                                     << ratios[ratios.size() / 2] << ", worst "
-                                                                    << ratios.back());
+                                                                    << ratios.back() << "; vertices off evaluate by at most " << worst_ulps << " ulps");
   BOOST_TEST(ratios[ratios.size() / 2] <= 1.05);  // 1.028 measured
 }
 

@@ -24,7 +24,7 @@ void check_knots(int p, const std::vector<double>& u, std::size_t pole_count) {
                 std::to_string(pole_count) + " + degree " + std::to_string(p) + " + 1), got " +
                 std::to_string(u.size()));
   for (std::size_t i = 0; i < u.size(); ++i) {
-    check_finite(u[i], knot(i));
+    if (!std::isfinite(u[i])) check_finite(u[i], knot(i));  // the name formatted only for the message
     if (i > 0 && u[i] < u[i - 1])
       throw Error("knots must be non-decreasing: " + knot(i) + " = " + fmt_number(u[i]) + " < " +
                   knot(i - 1) + " = " + fmt_number(u[i - 1]));
@@ -238,8 +238,15 @@ std::vector<Vec<D>> BSpline<D>::derivatives(double t, int k, Extrapolation polic
 
 template <int D>
 Vec<D> BSpline<D>::evaluate(double t, Extrapolation policy, Side side) const {
+  t = parameter(t, policy);
+  const SpanPiece piece = span_piece(find_span(t, side));
+  // At a knot of multiplicity >= p the curve passes through a pole (The NURBS Book §2.3,
+  // property P2.4 at a clamped end): that pole, exactly, without the compensated evaluation.
+  const auto p = static_cast<std::size_t>(degree_);
+  if (t == piece.knots[p - 1] && piece.knots[0] == t) return piece.poles[0];
+  if (t == piece.knots[p] && piece.knots[2 * p - 1] == t) return piece.poles[p];
   Vec<D> point;
-  derivatives_into(t, policy, side, std::span(&point, 1));
+  compensated_derivatives<D>(degree_, piece.knots, piece.poles, piece.weights, t, std::span(&point, 1));
   return point;
 }
 

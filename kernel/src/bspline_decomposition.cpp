@@ -43,7 +43,7 @@ void check_range(double first, double last, const std::string& what) {
 }  // namespace
 
 template <int D>
-std::vector<BezierPiece<D>> decompose_to_bezier(const BSpline<D>& c) {
+detail::HomogeneousBSpline<D> detail::bezier_homogeneous(const BSpline<D>& c) {
   auto h = detail::clamped_homogeneous(c);
   const int p = h.degree;
   const Domain dom = c.domain();
@@ -57,6 +57,13 @@ std::vector<BezierPiece<D>> decompose_to_bezier(const BSpline<D>& c) {
     i = j + 1;
   }
   detail::refine_knots_in_place(h, extra);
+  return h;
+}
+
+template <int D>
+std::vector<BezierPiece<D>> decompose_to_bezier(const BSpline<D>& c) {
+  const auto h = detail::bezier_homogeneous(c);
+  const int p = h.degree;
   std::vector<BezierPiece<D>> pieces;
   const int n = static_cast<int>(h.poles.size());
   for (int i = p; i < n; ++i) {
@@ -113,6 +120,8 @@ BSpline<D> from_bezier_pieces(const std::vector<BezierPiece<D>>& pieces) {
 
 template std::vector<BezierPiece<2>> decompose_to_bezier(const BSpline<2>&);
 template std::vector<BezierPiece<3>> decompose_to_bezier(const BSpline<3>&);
+template detail::HomogeneousBSpline<2> detail::bezier_homogeneous(const BSpline<2>&);
+template detail::HomogeneousBSpline<3> detail::bezier_homogeneous(const BSpline<3>&);
 template BSpline<2> to_bspline(const Bezier<2>&, double, double);
 template BSpline<3> to_bspline(const Bezier<3>&, double, double);
 template BSpline<2> from_bezier_pieces(const std::vector<BezierPiece<2>>&);

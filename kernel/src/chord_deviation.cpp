@@ -1,6 +1,7 @@
 #include "castel/chord_deviation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -42,6 +43,52 @@ double max_ratio(double a0, double a1, double a2, double b0, double b1, double b
   return best;
 }
 
+// An upper bound on max over [0, 1] of c(u) / w(u), c and w given by their Bernstein
+// coefficients of one degree below 32, w > 0: on each quarter of [0, 1] (de Casteljau twice)
+// c is at most its largest coefficient and w at least its smallest (the convex hull
+// property). Infinity where a quarter's w coefficients are not all positive.
+// The largest coefficient of each quarter of the Bernstein polynomial q (m <= 32 coefficients),
+// or the smallest where `lowest`: de Casteljau at 1/2, then at 1/2 of each half.
+std::array<double, 4> quarter_extremes(const double* q, std::size_t m, bool lowest) {
+  std::array<double, 32> a, b;  // the triangle in place, then each half's
+  std::array<double, 4> out;
+  const auto pick = [lowest](double x, double y) { return lowest ? std::min(x, y) : std::max(x, y); };
+  // Splits p (m coefficients) at 1/2 in place: p becomes the right half, `left` the left.
+  const auto split = [m](double* p, double* left) {
+    left[0] = p[0];
+    for (std::size_t r = 1; r < m; ++r) {
+      for (std::size_t i = 0; i + r < m; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
+      left[r] = p[0];
+    }
+  };
+  std::copy(q, q + m, a.data());
+  split(a.data(), b.data());  // a: [1/2, 1], b: [0, 1/2]
+  for (std::size_t half = 0; half < 2; ++half) {
+    double* p = half == 0 ? b.data() : a.data();
+    std::array<double, 32> left;
+    split(p, left.data());
+    double e_left = left[0], e_right = p[0];
+    for (std::size_t i = 1; i < m; ++i) e_left = pick(e_left, left[i]), e_right = pick(e_right, p[i]);
+    out[2 * half] = e_left, out[2 * half + 1] = e_right;
+  }
+  return out;
+}
+
+double max_ratio_by_quarters(std::span<const double> c, std::span<const double> w) {
+  const std::size_t m = c.size();
+  const std::array<double, 4> c_max = quarter_extremes(c.data(), m, false);
+  bool constant = true;
+  for (double x : w) constant = constant && x == w[0];
+  const std::array<double, 4> w_min = constant ? std::array<double, 4>{w[0], w[0], w[0], w[0]}
+                                               : quarter_extremes(w.data(), m, true);
+  double best = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!(w_min[k] > 0)) return std::numeric_limits<double>::infinity();
+    best = std::max(best, c_max[k] / w_min[k]);
+  }
+  return best;
+}
+
 // min over [0, 1] of b0 + b1 u + b2 u^2.
 double min_quadratic(double b0, double b1, double b2) {
   double m = std::min(b0, b0 + b1 + b2);
@@ -78,36 +125,43 @@ void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, s
   }
 }
 
+namespace {
+
+// The bound, its quarter-by-quarter term computed only where the others are above
+// `tighten_above` (it costs as much as all of them together).
 template <int D>
-double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
+double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double tighten_above) {
   const std::size_t n = h.size() - 1;
-  // Scratch kept between calls: a tessellation asks for thousands of bounds.
-  thread_local std::vector<Vec<D>> q, across;
-  thread_local std::vector<double> w;
-  q.resize(h.size());
-  across.resize(h.size());
-  w.resize(h.size());
+  // Scratch on the stack up to degree 31 (a tessellation asks for many thousands of bounds),
+  // kept between calls above that.
+  constexpr std::size_t small = 32;
+  std::array<Vec<D>, small> across_small;
+  std::array<double, small> w_small;
+  thread_local std::vector<Vec<D>> across_large;
+  thread_local std::vector<double> w_large;
+  Vec<D>* across = across_small.data();
+  double* w = w_small.data();
+  if (h.size() > small) {
+    across_large.resize(h.size());
+    w_large.resize(h.size());
+    across = across_large.data(), w = w_large.data();
+  }
+  const Vec<D> chord = B - A;
+  const double length = norm(chord);
+  const Vec<D> c = length > 0 ? chord / length : chord;
+  // One pass: each pole Q_i = h_i / w_i as s_i along the chord and W_i across it, in squares
+  // until the end (one square root each, not one per pole).
   double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
+  double beyond = 0, hull2 = 0, to_segment2 = 0, to_A2 = 0;  // to_segment: the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];
     const double inverse = 1 / w[i];
-    for (int k = 0; k < D; ++k) q[i][static_cast<std::size_t>(k)] = h[i][static_cast<std::size_t>(k)] * inverse;
-    coordinate = std::max(coordinate, largest_coordinate(q[i]));
-  }
-  const double rounding = 8.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * coordinate;
-  const Vec<D> chord = B - A;
-  const double length = norm(chord);
-  double hull = 0;  // max |Q_i - A|, or max |W_i| below
-  if (!(length > 1e-12 * coordinate) || length == 0) {
-    // A chord of (nearly) no length: the distance to A, by the convex hull.
-    for (const auto& p : q) hull = std::max(hull, distance(p, A));
-    return hull + length + rounding;
-  }
-  const Vec<D> c = chord / length;
-  // Squares until the end: one square root each, not one per pole.
-  double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the hull bound, the farthest pole from [A, B]
-  for (std::size_t i = 0; i <= n; ++i) {
-    const Vec<D> r = q[i] - A;
+    Vec<D> r;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+      const double q = h[i][k] * inverse;
+      coordinate = std::max(coordinate, std::abs(q));
+      r[k] = q - A[k];
+    }
     const double s = dot(r, c);
     const double out = std::max({0.0, -s, s - length});
     beyond = std::max(beyond, out);
@@ -115,39 +169,91 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
     const double a2 = dot(across[i], across[i]);
     hull2 = std::max(hull2, a2);
     to_segment2 = std::max(to_segment2, a2 + out * out);
+    to_A2 = std::max(to_A2, dot(r, r));
   }
+  const double rounding = 8.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * coordinate;
+  // A chord of (nearly) no length: the distance to A, by the convex hull.
+  if (!(length > 1e-12 * coordinate) || length == 0) return std::sqrt(to_A2) + length + rounding;
   double bound = std::sqrt(hull2);
   if (n >= 1) {
     // N = sum w_i W_i B_i split as (1 - u) N_0 + u N_n + u (1 - u) G(u), likewise w with H.
     const double dn = static_cast<double>(n);
     const Vec<D> n0 = w[0] * across[0], nn = w[n] * across[n];
+    const double alpha = norm(n0), beta = norm(nn);
+    // bern: the Bernstein coefficients of the triangle inequality's bound on |N(u)|.
+    std::array<double, small> bern;
     double g2_max = 0, h_min = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j + 2 <= n; ++j) {
       const double f = static_cast<double>(j + 1) / dn;
       const double lift = dn * (dn - 1) / (static_cast<double>(j + 1) * static_cast<double>(n - 1 - j));
-      const Vec<D> g = w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn);
-      g2_max = std::max(g2_max, dot(g, g) * lift * lift);
+      const Vec<D> r = w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn);
+      const double r2 = dot(r, r);
+      g2_max = std::max(g2_max, r2 * lift * lift);
       h_min = std::min(h_min, (w[j + 1] - ((1 - f) * w[0] + f * w[n])) * lift);
+      if (n < small) bern[j + 1] = (1 - f) * alpha + f * beta + std::sqrt(r2);
     }
     const double g_max = std::sqrt(g2_max);
     if (n < 2) h_min = 0;
-    const double alpha = norm(n0), beta = norm(nn);
     const double b0 = w[0], b1 = w[n] - w[0] + h_min, b2 = -h_min;
     if (min_quadratic(b0, b1, b2) > 0)
       bound = std::min(bound, max_ratio(alpha, beta - alpha + g_max, -g_max, b0, b1, b2) * (1 + 1e-12));
+    if (n >= 3 && n < small && std::sqrt(bound * bound + beyond * beyond) + rounding > tighten_above) {
+      bern[0] = alpha, bern[n] = beta;
+      bound = std::min(bound, max_ratio_by_quarters(std::span<const double>(bern.data(), n + 1),
+                                                    std::span<const double>(w, n + 1)) * (1 + 1e-12));
+    }
   }
   return std::sqrt(std::min(bound * bound + beyond * beyond, to_segment2)) + rounding;
+}
+
+// The distance from the point of homogeneous h to the segment [A, B].
+template <int D>
+double distance_to_segment(const Vec<D + 1>& h, const Vec<D>& A, const Vec<D>& B) {
+  Vec<D> p;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = h[k] / h[static_cast<std::size_t>(D)];
+  const Vec<D> chord = B - A;
+  const double l2 = dot(chord, chord);
+  const double s = l2 > 0 ? std::clamp(dot(p - A, chord) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, A + s * chord);
+}
+
+// The halving of the refined bound, depth first, in `scratch` (two halves per level, no
+// allocation); `whole` is h's own bound. The halves share a point of the curve: where it is
+// farther than refine_above from the segment, so is the curve, no halving can bring the bound
+// to refine_above, and `whole` stands.
+template <int D>
+double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double whole, double refine_above,
+              int depth, std::span<Vec<D + 1>> scratch) {
+  const std::size_t n = h.size() - 1;
+  const std::span<Vec<D + 1>> left = scratch.first(n + 1), right = scratch.subspan(n + 1, n + 1);
+  detail::de_casteljau_split_into<Vec<D + 1>>(h, 0.5, left, right);
+  if (distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
+  double halves = 0;
+  for (const std::span<Vec<D + 1>> half : {left, right}) {
+    double e = bound_of<D>(std::span<const Vec<D + 1>>(half), A, B, 0.9 * refine_above);
+    if (e > refine_above && depth > 1) e = refine<D>(half, A, B, e, refine_above, depth - 1, scratch.subspan(2 * (n + 1)));
+    halves = std::max(halves, e);
+    if (halves >= whole) return whole;
+  }
+  return halves;
+}
+
+}  // namespace
+
+template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
+  return bound_of<D>(h, A, B, 0.0);
 }
 
 template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
                              int depth) {
-  const double whole = chord_deviation_bound<D>(h, A, B);
+  // Bounds well below refine_above are not tightened: 0.9 of it.
+  const double whole = bound_of<D>(h, A, B, 0.9 * refine_above);
   if (whole <= refine_above || depth <= 0 || h.size() < 3) return whole;
-  const auto [left, right] = detail::de_casteljau_split(std::vector<Vec<D + 1>>(h.begin(), h.end()), 0.5);
-  const double halves = std::max(chord_deviation_bound<D>(std::span<const Vec<D + 1>>(left), A, B, refine_above, depth - 1),
-                                 chord_deviation_bound<D>(std::span<const Vec<D + 1>>(right), A, B, refine_above, depth - 1));
-  return std::min(whole, halves);
+  thread_local std::vector<Vec<D + 1>> scratch;
+  scratch.resize(2 * h.size() * static_cast<std::size_t>(depth));
+  return refine<D>(h, A, B, whole, refine_above, depth, std::span<Vec<D + 1>>(scratch));
 }
 
 template <int D>

@@ -26,8 +26,8 @@ constexpr std::array<double, 3> gl5_w = {0.5688888888888888888888889, 0.47862867
 
 template <int D>
 struct Piece {
-  std::vector<Vec<D + 1>> h;  // homogeneous control points
-  double first, last;         // the B-spline's parameters it covers
+  std::span<const Vec<D + 1>> h;  // homogeneous control points (in a BezierPieces' storage)
+  double first, last;             // the B-spline's parameters it covers
   double local(double t) const { return std::clamp((t - first) / (last - first), 0.0, 1.0); }
 };
 
@@ -54,14 +54,14 @@ std::array<Vec<D>, 3> quotient_rule(const Vec<D + 1>& a, const Vec<D + 1>& a1, c
 }
 
 template <int D>
-std::array<Vec<D>, 3> piece_derivatives(const std::vector<Vec<D + 1>>& h, double u) {
+std::array<Vec<D>, 3> piece_derivatives(std::span<const Vec<D + 1>> h, double u) {
   const std::size_t n = h.size() - 1;
   Vec<D + 1> a, a1, a2;
   if (n == 1) {
     a = (1 - u) * h[0] + u * h[1];
     a1 = h[1] - h[0];
   } else {
-    std::vector<Vec<D + 1>> q(h);
+    std::vector<Vec<D + 1>> q(h.begin(), h.end());
     for (std::size_t r = 1; r + 2 <= n; ++r)
       for (std::size_t i = 0; i + r <= n; ++i) q[i] = (1 - u) * q[i] + u * q[i + 1];
     const Vec<D + 1> l = (1 - u) * q[0] + u * q[1], r = (1 - u) * q[1] + u * q[2];
@@ -75,7 +75,7 @@ std::array<Vec<D>, 3> piece_derivatives(const std::vector<Vec<D + 1>>& h, double
 
 // sqrt(curvature) |C'|: the density of N* (sqrt(k) ds) per unit of u.
 template <int D>
-double sqrt_curvature_density(const std::vector<Vec<D + 1>>& h, double u) {
+double sqrt_curvature_density(std::span<const Vec<D + 1>> h, double u) {
   const auto d = piece_derivatives<D>(h, u);
   const double speed = norm(d[1]);
   if (!(speed > 0)) return 0;
@@ -83,7 +83,7 @@ double sqrt_curvature_density(const std::vector<Vec<D + 1>>& h, double u) {
 }
 
 template <int D>
-double gauss5(const std::vector<Vec<D + 1>>& h, double a, double b) {
+double gauss5(std::span<const Vec<D + 1>> h, double a, double b) {
   const double m = 0.5 * (a + b), r = 0.5 * (b - a);
   double s = gl5_w[0] * sqrt_curvature_density<D>(h, m);
   for (std::size_t i = 1; i < 3; ++i)
@@ -94,7 +94,7 @@ double gauss5(const std::vector<Vec<D + 1>>& h, double a, double b) {
 // The integral of sqrt(k) ds over [a, b] of the piece, adaptively to `tol` (absolute):
 // 5-point Gauss–Legendre on halves until the halves agree with the whole.
 template <int D>
-double integrate(const std::vector<Vec<D + 1>>& h, double a, double b, double whole, double tol, int depth) {
+double integrate(std::span<const Vec<D + 1>> h, double a, double b, double whole, double tol, int depth) {
   const double m = 0.5 * (a + b);
   const double left = gauss5<D>(h, a, m), right = gauss5<D>(h, m, b);
   if (std::abs(left + right - whole) <= tol || depth >= 12) return left + right;
@@ -117,12 +117,21 @@ double sqrt_curvature_integral(const std::vector<Piece<D>>& pieces, double relat
   return total;
 }
 
+// The curve's Bézier pieces, their poles in one array (bezier_homogeneous).
 template <int D>
-std::vector<Piece<D>> pieces_of(const BSpline<D>& curve) {
-  std::vector<Piece<D>> out;
-  for (const auto& b : decompose_to_bezier(curve)) out.push_back({b.curve.homogeneous(), b.first, b.last});
-  return out;
-}
+struct BezierPieces {
+  detail::HomogeneousBSpline<D> storage;
+  std::vector<Piece<D>> list;
+
+  explicit BezierPieces(const BSpline<D>& curve) : storage(detail::bezier_homogeneous(curve)) {
+    const auto p = static_cast<std::size_t>(storage.degree);
+    const std::span<const Vec<D + 1>> poles(storage.poles);
+    for (std::size_t i = p; i < poles.size(); ++i)
+      if (storage.knots[i] < storage.knots[i + 1])
+        list.push_back({poles.subspan(i - p, p + 1), storage.knots[i], storage.knots[i + 1]});
+  }
+  BezierPieces(const BezierPieces&) = delete;  // list points into storage
+};
 
 // Cusps: zeros of C' inside the pieces, where the hodograph's numerator w A' - w' A (a
 // Bernstein polynomial of degree 2n - 1, the product rule on Bernstein forms; for a
@@ -130,7 +139,7 @@ std::vector<Piece<D>> pieces_of(const BSpline<D>& curve) {
 // excludes the origin almost everywhere; where it does not, de Casteljau halves it, down to a
 // box below 1e-10 of the hodograph's size, which is taken as a zero.
 template <int D>
-std::vector<Vec<D>> hodograph_numerator(const std::vector<Vec<D + 1>>& h) {
+std::vector<Vec<D>> hodograph_numerator(std::span<const Vec<D + 1>> h) {
   const std::size_t n = h.size() - 1, w = static_cast<std::size_t>(D);
   std::vector<Vec<D + 1>> d(n);  // A' and w' in degree n - 1 (without the factor n)
   for (std::size_t i = 0; i < n; ++i) d[i] = h[i + 1] - h[i];
@@ -196,7 +205,10 @@ template <int D>
 struct Tessellator {
   const BSpline<D>& curve;
   const TessellationOptions& options;
-  std::vector<Piece<D>> pieces;
+  const BezierPieces<D> bezier;
+  const std::vector<Piece<D>>& pieces = bezier.list;
+
+  Tessellator(const BSpline<D>& c, const TessellationOptions& o) : curve(c), options(o), bezier(c) {}
 
   std::size_t piece_index(double t) const {
     const auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
@@ -204,9 +216,21 @@ struct Tessellator {
     return std::min(static_cast<std::size_t>(it - pieces.begin()), pieces.size() - 1);
   }
 
-  // The kernel's correctly rounded point at t (one-sided from the left at the domain's end).
+  // The kernel's point at t (compensated de Boor; one-sided from the left at the domain's end).
   Vec<D> point(double t) const {
     return curve.evaluate(t, Extrapolation::error, t >= curve.domain().last ? Side::left : Side::right);
+  }
+
+  // The curve at t by de Casteljau on its piece: the vertices between forced ones, as
+  // accurate as the pieces and a fraction of the kernel's compensated evaluation.
+  Vec<D> vertex(double t) const {
+    const Piece<D>& p = pieces[piece_index(t)];
+    thread_local std::vector<Vec<D + 1>> q;
+    q.assign(p.h.begin(), p.h.end());
+    const double u = p.local(t), s = 1 - u;
+    for (std::size_t r = q.size() - 1; r > 0; --r)
+      for (std::size_t i = 0; i < r; ++i) q[i] = s * q[i] + u * q[i + 1];
+    return project<D>(q[0]);
   }
 
   // A chord's start: its parameter, its point, and its piece from there to the piece's end
@@ -218,10 +242,16 @@ struct Tessellator {
     std::vector<Vec<D + 1>> right;
   };
 
+  void from(double a, const Vec<D>& A, From& f) const {
+    f.a = a, f.A = A, f.k = piece_index(a);
+    const Piece<D>& p = pieces[f.k];
+    restrict_homogeneous<D>(p.h, p.local(a), 1.0, f.right);
+  }
+
   From from(double a, const Vec<D>& A) const {
-    const std::size_t k = piece_index(a);
-    const Piece<D>& p = pieces[k];
-    return {a, A, k, restrict_homogeneous<D>(std::span<const Vec<D + 1>>(p.h), p.local(a), 1.0)};
+    From f;
+    from(a, A, f);
+    return f;
   }
 
   // The curve over [a, b] as Bézier parts, one per piece it crosses (de Casteljau once per
@@ -247,24 +277,19 @@ struct Tessellator {
     } else {
       out.next() = f.right;
       std::size_t k = f.k + 1;
-      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) out.next() = pieces[k].h;
-      restrict_homogeneous<D>(std::span<const Vec<D + 1>>(pieces[k].h), 0.0, pieces[k].local(b), out.next());
+      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) out.next().assign(pieces[k].h.begin(), pieces[k].h.end());
+      restrict_homogeneous<D>(pieces[k].h, 0.0, pieces[k].local(b), out.next());
     }
     out.B = project<D>(out.parts[out.count - 1].back());
   }
 
-  // Where a part's bound is over the tolerance but within 4 times it, halving the part
-  // (up to 4 times) may show the chord holds after all: the hull terms are loose on long or
-  // unevenly parametrised high-degree parts.
+  // Where a part's bound is over the tolerance, halving the part (up to 4 times) may show the
+  // chord holds after all: the hull terms are loose on long or unevenly parametrised
+  // high-degree parts.
   double certify(const From& f, const Trial& t, const Vec<D>& B) const {
     double e = 0;
-    for (std::size_t i = 0; i < t.count; ++i) {
-      const std::span<const Vec<D + 1>> part(t.parts[i]);
-      double ei = chord_deviation_bound<D>(part, f.A, B);
-      if (ei > options.tolerance && ei < 4 * options.tolerance)
-        ei = chord_deviation_bound<D>(part, f.A, B, options.tolerance, 4);
-      e = std::max(e, ei);
-    }
+    for (std::size_t i = 0; i < t.count; ++i)
+      e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(t.parts[i]), f.A, B, options.tolerance, 4));
     return e;
   }
 
@@ -276,17 +301,14 @@ struct Tessellator {
     return certify(f, t, B);
   }
 
-  struct Run {
-    std::vector<double> t, e;  // the vertices' parameters, the chords' bounds
-    std::vector<Vec<D>> p;     // the vertices
-  };
+  // The rest of f's piece.
+  double f_span(const From& f) const { return pieces[f.k].last - f.a; }
 
   // The step whose sagitta k |C'|^2 dt^2 / 8 is `aim`, from the curvature at the start of f's
   // piece part (its first three poles); the rest of the piece where it is straight there.
   double predicted_step(const From& f, double aim) const {
-    const Piece<D>& p = pieces[f.k];
     const auto& r = f.right;
-    const double span = p.last - f.a;
+    const double span = f_span(f);
     if (r.size() < 3 || !(span > 0)) return span;
     const double n = static_cast<double>(r.size() - 1);
     const auto [c, d1, d2] = quotient_rule<D>(r[0], n * (r[1] - r[0]), n * (n - 1) * (r[2] - 2.0 * r[1] + r[0]));
@@ -297,47 +319,70 @@ struct Tessellator {
   }
 
   // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
-  // each vertex the farthest next one whose chord's bound holds (within 1% of the
+  // each vertex the farthest next one whose chord's bound holds (down to `window` of the
   // tolerance, or to the run's end), which for bounds that grow with the chord is the least
   // count (the interval-covering argument). The trial ends come from sqrt(bound) growing
   // about linearly with the step (a chord's sagitta is k ds^2 / 8): predicted_step first,
-  // then that model's root, then regula falsi (Illinois) on the bracket. Trials use the
-  // parts' own ends; an accepted chord is certified again against the kernel's points.
+  // then a model through the last trial, then regula falsi (Illinois) on the bracket. Trials
+  // use the parts' own ends; an accepted chord is moved to the vertex's point.
   // Chords are accepted within (1 - 1e-9) tol, so that a wire's joint moved by rounding
   // (wire_tessellation.hpp) keeps them within tol.
-  Run run(double ta, const Vec<D>& A, double tb) const {
-    // Trials aim at 0.995 tol, the middle of the accepted window [0.99 tol, tol].
-    const double tol = options.tolerance * (1 - 1e-9), target = std::sqrt(0.995 * tol);
-    Run out{{ta}, {}, {A}};
-    From f = from(ta, A);
-    Trial trial;
+  // The run from out's last vertex to tb, appended to out.
+  void run(double tb, Tessellation<D>& out, double window = 0.99) const {
+    // Trials aim at the middle of the accepted window [window tol, tol].
+    const double aim = 0.5 * (1 + window);
+    const double tol = options.tolerance * (1 - 1e-9), target = std::sqrt(aim * tol);
+    const std::size_t start = out.params.size();
+    const double ta = out.params.back();
+    From& f = from_;
+    from(ta, out.points.back(), f);
+    Trial& trial = trial_;
+    const auto append = [&](double t, const Vec<D>& p, double e) {
+      out.params.push_back(t);
+      out.points.push_back(p);
+      out.deviation_bounds.push_back(e);
+    };
     // The whole run as one chord first: a bound need not grow with the chord (a fold along a
     // long chord's line deviates from it less than from a short one), and a greedy search
     // from a large curvature at the start would not find that one chord.
     {
       cut(f, tb, trial);
       const Vec<D> B = point(tb);
-      if (const double e = certify(f, trial, B); e <= tol) return {{ta, tb}, {e}, {A, B}};
+      if (const double e = certify(f, trial, B); e <= tol) return append(tb, B, e);
     }
+    // The last full step over its prediction: neighbouring chords see about the same error of
+    // the curvature model, so the next first trial is corrected by it.
+    double correction = 1;
     while (f.a < tb) {
-      if (out.t.size() > options.max_points) return out;  // the caller reports the count
+      if (out.params.size() - start > options.max_points) return;  // the caller reports the count
       const double a = f.a;
       double lo = a, g_lo = -target, hi = tb, g_hi = 0;  // g = sqrt(bound) - target
       bool bracketed = false;
       double e_lo = 0;
-      Vec<D> B_lo;
+      Vec<D> B_lo, B_trial;
       // (tb itself, not min(x, tb): the run's end may be -0.0, which min would not return.)
       const auto upto_end = [tb](double x) { return x < tb ? x : tb; };
-      double x = upto_end(a + predicted_step(f, 0.995 * tol));
+      const double predicted = predicted_step(f, aim * tol);
+      double x = upto_end(a + correction * predicted);
       int kept = 0;  // Illinois: which end of the bracket stayed last (-1 lo, 1 hi)
+      // sqrt(bound) = alpha d + beta d^2 for a step d: alpha from the curvature at a (the
+      // prediction), beta from a trial of step d1 (root sqrt(e1)); the bound grows faster than
+      // the sagitta's d^2 where the curvature grows or the hull terms take over. The step
+      // where the model reaches the target, or the linear model's without a curvature.
+      const double alpha = predicted < f_span(f) ? target / predicted : 0.0;
+      const auto model_step = [&](double d1, double root) {
+        const double beta = (root - alpha * d1) / (d1 * d1), disc = alpha * alpha + 4 * beta * target;
+        if (!(alpha > 0) || !(disc > 0)) return d1 * target / root;
+        return 2 * target / (alpha + std::sqrt(disc));
+      };
       for (int k = 0; k < 60; ++k) {
         if (!(x > a)) x = std::nextafter(a, tb);
         cut(f, x, trial);
         const double e = certify(f, trial, trial.B);
         const double g = std::sqrt(e) - target;
         if (e <= tol) {
-          lo = x, g_lo = g, e_lo = e;
-          if (x == tb || e >= 0.99 * tol) break;
+          lo = x, g_lo = g, e_lo = e, B_trial = trial.B;
+          if (x == tb || e >= window * tol) break;
           if (kept == -1) g_hi *= 0.5;
           kept = -1;
         } else {
@@ -347,38 +392,45 @@ struct Tessellator {
         }
         if (bracketed && !(hi - lo > 1e-12 * (std::abs(hi) + std::abs(lo)))) break;
         if (!bracketed) {
-          // sqrt(e) ~ c (x - a) from the last acceptable trial, or twice as far where the
-          // bound is still about 0.
+          // The model through the last acceptable trial, or twice as far where the bound is
+          // still about 0.
           const double d = lo - a;
-          x = g_lo + target > 1e-3 * target ? a + d * target / (g_lo + target) : a + 2 * d;
-          x = upto_end(std::max(x, lo + 0.1 * d));
+          x = g_lo + target > 1e-3 * target ? a + model_step(d, g_lo + target) : a + 2 * d;
+          x = upto_end(std::max(x, lo + 1e-3 * d));
         } else if (lo == a) {
-          x = a + 0.5 * (hi - a) * std::min(1.0, target / (g_hi + target));  // nothing acceptable yet
+          x = a + std::min(0.999 * (hi - a), model_step(hi - a, g_hi + target));  // nothing acceptable yet
         } else {
           x = lo - g_lo * (hi - lo) / (g_hi - g_lo);
           if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
         }
       }
-      // The chord certified again against the kernel's point at its end (the trials used the
-      // parts' own ends, equal to rounding); if that tips it over, halve towards a until a
-      // chord holds (and below the rounding floor, which tessellate refuses, nothing would).
+      // The chord moved to the kernel's point at its end (the trials used the parts' own ends,
+      // equal to rounding): a point's distance to [A, B] changes by at most |B - B'| when B
+      // moves to B'. Where that tips it over, it is certified again, and if it still fails,
+      // halved towards a until a chord holds (below the rounding floor, which tessellate
+      // refuses, none would).
       if (lo > a) {
-        B_lo = point(lo);
-        cut(f, lo, trial);
-        e_lo = certify(f, trial, B_lo);
+        B_lo = lo == tb ? point(tb) : vertex(lo);
+        e_lo += distance(B_lo, B_trial);
+        if (e_lo > tol) {
+          cut(f, lo, trial);
+          e_lo = certify(f, trial, B_lo);
+        }
       }
       for (double b = lo > a ? lo : a + 0.5 * (hi - a); !(lo > a && e_lo <= tol);) {
         b = a + 0.5 * (b - a);
         if (!(b > a)) throw Error("tolerance = " + fmt_number(tol) + ": no chord from t = " + fmt_number(a) + " holds it");
-        lo = b, B_lo = point(b), e_lo = bound(a, f.A, b, B_lo);
+        lo = b, B_lo = vertex(b), e_lo = bound(a, f.A, b, B_lo);
       }
-      out.t.push_back(lo);
-      out.e.push_back(e_lo);
-      out.p.push_back(B_lo);
-      f = from(lo, B_lo);
+      if (lo < tb && predicted > 0) correction = std::clamp((lo - a) / predicted, 0.25, 4.0);
+      append(lo, B_lo, e_lo);
+      from(lo, B_lo, f);
     }
-    return out;
   }
+
+  // Scratch reused by every run.
+  mutable From from_;
+  mutable Trial trial_;
 };
 
 void check_positive(const char* name, double x) {
@@ -400,7 +452,7 @@ double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A,
   if (!(a < b) || !curve.domain().contains(a) || !curve.domain().contains(b))
     throw Error("[a, b] = [" + fmt_number(a) + ", " + fmt_number(b) + "] must be an interval inside the domain");
   const TessellationOptions options;
-  const Tessellator<D> tess{curve, options, pieces_of(curve)};
+  const Tessellator<D> tess(curve, options);
   const auto f = tess.from(a, A);
   typename Tessellator<D>::Trial trial;
   tess.cut(f, b, trial);
@@ -413,8 +465,8 @@ double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A,
 template <int D>
 double optimal_segment_count(const BSpline<D>& curve, double tolerance) {
   check_positive("tolerance", tolerance);
-  const auto pieces = pieces_of(curve);
-  return sqrt_curvature_integral(pieces, 1e-8) / std::sqrt(8 * tolerance);
+  const BezierPieces<D> pieces(curve);
+  return sqrt_curvature_integral(pieces.list, 1e-8) / std::sqrt(8 * tolerance);
 }
 
 template <int D>
@@ -433,7 +485,7 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   if (options.tolerance <= floor)
     throw Error("tolerance = " + fmt_number(options.tolerance) + " is below what doubles resolve at these coordinates (" +
                 fmt_number(floor) + ")");
-  const Tessellator<D> tess{curve, options, pieces_of(curve)};
+  const Tessellator<D> tess(curve, options);
   Tessellation<D> out;
   const Domain dom = curve.domain();
   // Forced vertices: the ends, knots of multiplicity >= degree, cusps.
@@ -452,24 +504,43 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     return Error("tolerance = " + fmt_number(options.tolerance) + " needs about " + fmt_number(std::ceil(needed)) +
                  " points, above max_points = " + std::to_string(options.max_points));
   };
-  std::vector<double> params{dom.first};
-  std::vector<Vec<D>> points{tess.point(dom.first)};
-  std::vector<double> bounds;
+  out.params = {dom.first};
+  out.points = {tess.point(dom.first)};
+  out.forced = {0};
+  Tessellation<D> retry;
   for (std::size_t r = 0; r + 1 < forced.size(); ++r) {
-    auto [t, e, p] = tess.run(forced[r], points.back(), forced[r + 1]);
-    if (params.size() + t.size() - 1 > options.max_points) throw too_many();
-    params.insert(params.end(), t.begin() + 1, t.end());
-    points.insert(points.end(), p.begin() + 1, p.end());
-    bounds.insert(bounds.end(), e.begin(), e.end());
-    out.forced.push_back(params.size() - 1);
+    const std::size_t start = out.params.size();
+    tess.run(forced[r + 1], out);
+    if (out.params.size() > options.max_points) throw too_many();
+    // Each chord of the 0.99 window may be up to 0.5% shorter than it could be: where the
+    // last chord is shorter than that slack, the run again with a window of 0.9995 may save
+    // its vertex.
+    const std::size_t chords = out.params.size() - start;
+    const double run_length = forced[r + 1] - forced[r], last = out.params.back() - out.params[out.params.size() - 2];
+    if (chords >= 2 && last <= 0.006 * run_length) {
+      retry.params.assign(1, forced[r]);
+      retry.points.assign(1, out.points[start - 1]);
+      retry.deviation_bounds.clear();
+      tess.run(forced[r + 1], retry, 0.9995);
+      if (retry.params.size() - 1 < chords) {
+        out.params.resize(start), out.points.resize(start), out.deviation_bounds.resize(start - 1);
+        out.params.insert(out.params.end(), retry.params.begin() + 1, retry.params.end());
+        out.points.insert(out.points.end(), retry.points.begin() + 1, retry.points.end());
+        out.deviation_bounds.insert(out.deviation_bounds.end(), retry.deviation_bounds.begin(),
+                                    retry.deviation_bounds.end());
+      }
+    }
+    out.forced.push_back(out.params.size() - 1);
   }
-  out.forced.insert(out.forced.begin(), 0);
+  std::vector<double>& params = out.params;
+  std::vector<Vec<D>>& points = out.points;
+  std::vector<double>& bounds = out.deviation_bounds;
   // The optional limits and the minimum count split chords at their middle parameter until
   // they hold; each new chord is certified afresh.
   const auto split = [&](std::size_t i) {
     const double m = 0.5 * (params[i] + params[i + 1]);
     params.insert(params.begin() + static_cast<std::ptrdiff_t>(i + 1), m);
-    points.insert(points.begin() + static_cast<std::ptrdiff_t>(i + 1), tess.point(m));
+    points.insert(points.begin() + static_cast<std::ptrdiff_t>(i + 1), tess.vertex(m));
     bounds.insert(bounds.begin() + static_cast<std::ptrdiff_t>(i + 1), 0.0);
     for (auto& f : out.forced)
       if (f > i) ++f;
@@ -497,9 +568,6 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
       if (params[i + 1] - params[i] > params[widest + 1] - params[widest]) widest = i;
     split(widest);
   }
-  out.params = std::move(params);
-  out.points = std::move(points);
-  out.deviation_bounds = std::move(bounds);
   out.max_deviation = *std::max_element(out.deviation_bounds.begin(), out.deviation_bounds.end());
   return out;
 }

@@ -2,6 +2,8 @@
 // halves reproduce the curve (Farin, "Curves and Surfaces for CAGD", §4.6).
 #pragma once
 
+#include <algorithm>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -13,20 +15,25 @@ namespace detail {
 
 /// de Casteljau's triangle on coefficients of any kind (points, homogeneous points, the
 /// scalars of a Bernstein polynomial): the left edge gives them over [0, t], the right edge
-/// (read backwards) over [t, 1]. Each step is (1 - t) a + t b.
+/// (read backwards) over [t, 1]. Each step is (1 - t) a + t b. `left` and `right` hold
+/// q.size() points each and must not overlap q.
 template <class P>
-std::pair<std::vector<P>, std::vector<P>> de_casteljau_split(std::vector<P> q, double t) {
+void de_casteljau_split_into(std::span<const P> q, double t, std::span<P> left, std::span<P> right) {
   const std::size_t n = q.size() - 1;
   const double s = 1.0 - t;
-  std::vector<P> left(n + 1), right(n + 1);
-  left[0] = q[0];
-  right[n] = q[n];
+  std::copy(q.begin(), q.end(), right.begin());  // the triangle, computed in place in `right`
+  left[0] = right[0];
   for (std::size_t r = 1; r <= n; ++r) {
-    for (std::size_t i = 0; i + r <= n; ++i) q[i] = s * q[i] + t * q[i + 1];
-    left[r] = q[0];
-    right[n - r] = q[n - r];
+    for (std::size_t i = 0; i + r <= n; ++i) right[i] = s * right[i] + t * right[i + 1];
+    left[r] = right[0];
   }
-  return {left, right};
+}
+
+template <class P>
+std::pair<std::vector<P>, std::vector<P>> de_casteljau_split(const std::vector<P>& q, double t) {
+  std::vector<P> left(q.size()), right(q.size());
+  de_casteljau_split_into<P>(std::span<const P>(q), t, std::span<P>(left), std::span<P>(right));
+  return {std::move(left), std::move(right)};
 }
 
 }  // namespace detail

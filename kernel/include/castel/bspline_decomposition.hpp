@@ -6,6 +6,7 @@
 
 #include "castel/bezier.hpp"
 #include "castel/bspline.hpp"
+#include "castel/homogeneous_bspline.hpp"
 
 namespace castel {
 
@@ -23,6 +24,17 @@ struct BezierPiece {
 /// unclamped curves are clamped first (periodic_to_clamped).
 template <int D>
 std::vector<BezierPiece<D>> decompose_to_bezier(const BSpline<D>& c);
+
+namespace detail {
+
+/// The same pieces without a Bezier each: the clamped homogeneous B-spline whose interior
+/// knots all have multiplicity degree, so that the span starting at knots[i] (i >= degree,
+/// knots[i] < knots[i + 1]) has the Bézier poles poles[i - degree .. i]. One allocation for
+/// all the pieces, for loops that take many curves apart.
+template <int D>
+HomogeneousBSpline<D> bezier_homogeneous(const BSpline<D>& c);
+
+}  // namespace detail
 
 /// b as a clamped B-spline over [first, last] (first < last): knots first and last each
 /// degree + 1 times, the same poles and weights. Exact.

@@ -40,7 +40,10 @@ struct TessellationOptions {
 template <int D>
 struct Tessellation {
   std::vector<double> params;   ///< increasing; the domain's ends included
-  std::vector<Vec<D>> points;   ///< the curve at params (the kernel's correctly rounded points)
+  /// The curve at params: at the forced vertices the kernel's points (`evaluate`, so that
+  /// curves meeting there share them), elsewhere de Casteljau on the curve's Bézier pieces,
+  /// which differs from `evaluate` by rounding (a few ulps of the largest coordinate).
+  std::vector<Vec<D>> points;
   /// Per segment i (params[i] to params[i + 1]): a certified upper bound on the distance
   /// from every curve point of that parameter range to the chord points[i] points[i + 1].
   std::vector<double> deviation_bounds;
