@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <boost/test/unit_test.hpp>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -89,7 +91,8 @@ BOOST_AUTO_TEST_CASE(eval_json_and_csv) {
 BOOST_AUTO_TEST_CASE(extrapolation_is_an_error_or_flagged) {
   const Run r = cli("eval " + sample + " --at 4 --curve boot");
   BOOST_TEST(r.code == 2);
-  BOOST_TEST(r.err == "castel: error: curve boot: --at[0]: t = 4 is outside the domain [0, 3] (extrapolation policy: error)\n");
+  BOOST_TEST(r.err == "castel: error: curve boot: --at[0]: t = 4 is outside the domain [0, 3] (extrapolation policy: error); "
+                       "give parameters inside it, or --extrapolate clamp or extend\n");
   const Run x = cli("eval " + sample + " --at 4 --curve boot --extrapolate extend");
   BOOST_TEST(x.code == 0, x.err);
   BOOST_TEST(nlohmann::json::parse(x.out)["curves"][0]["samples"][0]["extrapolated"] == true);
@@ -112,16 +115,17 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message) {
   const Run step = cli("info " + std::string(CASTEL_SOURCE_DIR) + "/data/none.stp");
   BOOST_TEST(step.code == 2);
 #if CASTEL_TEST_WITH_OCCT
-  BOOST_TEST(step.err == "castel: error: " CASTEL_SOURCE_DIR "/data/none.stp: no such file\n");
+  BOOST_TEST(step.err == "castel: error: " CASTEL_SOURCE_DIR "/data/none.stp: no such file; check the path (a relative one starts from the current folder)\n");
 #else
   BOOST_TEST(step.err.find("OCCT adapter") != std::string::npos, step.err);
 #endif
   const Run nan_t = cli("eval " + sample + " --at 0.5,nan --curve hood");
   BOOST_TEST(nan_t.code == 2);
-  BOOST_TEST(nan_t.err == "castel: error: curve hood: --at[1]: t is NaN\n");
+  BOOST_TEST(nan_t.err == "castel: error: curve hood: --at[1]: t is NaN; give numbers: --at 0,0.5,1\n");
   const Run unknown = cli("eval " + sample + " --n 2 --curve nosuch");
   BOOST_TEST(unknown.code == 2);
-  BOOST_TEST(unknown.err == "castel: error: no curve is named 'nosuch'\n");
+  BOOST_TEST(unknown.err == "castel: error: no curve is named 'nosuch'; run `castel info " + sample +
+                              "` to list its curves (--curve takes a name or a 0-based index)\n");
 }
 
 namespace {
@@ -198,7 +202,8 @@ BOOST_AUTO_TEST_CASE(convert_tol_removes_knots) {
   BOOST_TEST(nlohmann::json::parse(exact.out)["curves"][0]["poles"].size() == 7u);
   const Run bad = cli("convert " + in + " out.dxf");
   BOOST_TEST(bad.code == 2);
-  BOOST_TEST(bad.err == "castel: error: out.dxf: convert writes curve documents (.json, .stp .step .igs .iges .brep)\n");
+  BOOST_TEST(bad.err == "castel: error: out.dxf: convert writes curve documents (.json, .stp .step .igs .iges .brep); name the "
+                       "output with one of those extensions, or '-' for standard output\n");
 }
 
 // fit reports the lecture's error E = sum e_i, e_i = |F(x_i) - f(x_i)|, and its largest e_i,
@@ -243,15 +248,16 @@ BOOST_AUTO_TEST_CASE(fit_reports_the_lecture_error) {
   BOOST_TEST(text.err.find("fit: 61 points, degree 3, 8 poles\nerror: E = sum of e_i = ") == 0u, text.err);
   const Run none = cli("fit " + in + " -o -");
   BOOST_TEST(none.code == 2);
-  BOOST_TEST(none.err == "castel: error: fit needs one of --interpolate, --tol X, --poles N\n");
+  BOOST_TEST(none.err == "castel: error: fit needs one of --interpolate, --tol X, --poles N; e.g. castel fit " + in +
+                           " --tol 0.01 -o -\n");
   const std::string bad = write_tmp("bad.csv", "1,2\n3,x\n");
   const Run b = cli("fit " + bad + " --interpolate -o -");
   BOOST_TEST(b.code == 2);
-  BOOST_TEST(b.err == "castel: error: " + bad + ":2: '3,x' is not a row of numbers\n");
+  BOOST_TEST(b.err == "castel: error: " + bad + ":2: '3,x' is not a row of numbers; remove it (only the first line may be a header)\n");
   const std::string two = write_tmp("two.csv", "# two points\n0,0\n1,1\n");
   const Run t = cli("fit " + two + " --tol 0.1 -o -");
   BOOST_TEST(t.code == 2);
-  BOOST_TEST(t.err == "castel: error: " + two + ": points: degree 3 needs at least 4, got 2\n");
+  BOOST_TEST(t.err == "castel: error: " + two + ": points: degree 3 needs at least 4, got 2; give more points or a lower --degree\n");
 }
 
 // The points file: columns by their header names, blanks in .txt, a BOM, and messages that
@@ -270,21 +276,22 @@ BOOST_AUTO_TEST_CASE(fit_reads_points_files_as_written) {
   BOOST_TEST(b.code == 0, b.err);
   const std::string twice = write_tmp("twice.csv", "t,x,y,t\n0,0,0,0\n");
   BOOST_TEST(cli("fit " + twice + " --interpolate -o -").err ==
-             "castel: error: " + twice + ":1: header names column 't' twice\n");
+             "castel: error: " + twice + ":1: header names column 't' twice; keep one of them\n");
   const std::string huge = write_tmp("huge.csv", "0,0\n2,1e400\n");
   BOOST_TEST(cli("fit " + huge + " --interpolate -o -").err ==
-             "castel: error: " + huge + ":2: value 2 '1e400' is out of the range of double\n");
+             "castel: error: " + huge + ":2: value 2 '1e400' is out of the range of double; scale the points\n");
   const std::string back = write_tmp("back.csv", "t,x,y\n0,0,0\n1,1,1\n0.5,2,0\n2,3,1\n");
   BOOST_TEST(cli("fit " + back + " --interpolate -o -").err ==
-             "castel: error: " + back + ":4: t = 0.5 must be greater than t = 1 on line 3 (parameters increase)\n");
+             "castel: error: " + back + ":4: t = 0.5 must be greater than t = 1 on line 3 (parameters increase); sort the rows by t, or remove the t column\n");
   const std::string header3 = write_tmp("header3.csv", "x,y,z\n0,0\n");
   BOOST_TEST(cli("fit " + header3 + " --interpolate -o -").err ==
-             "castel: error: " + header3 + ":2: 2 values, but the header has 3\n");
+             "castel: error: " + header3 + ":2: 2 values, but the header has 3; give every row as many values\n");
   BOOST_TEST(cli("fit " + yx + " --interpolate -o fit.dxf").err ==
-             "castel: error: fit.dxf: fit writes curve documents (.json, .stp .step .igs .iges .brep)\n");
+             "castel: error: fit.dxf: fit writes curve documents (.json, .stp .step .igs .iges .brep); name the output "
+                 "with one of those extensions, or '-' for standard output\n");
   const Run many = cli("fit " + yx + " --poles 10 -o -");
   BOOST_TEST(many.code == 2);
-  BOOST_TEST(many.err == "castel: error: --poles 10: at most one per point, and " + yx + " has 4\n");
+  BOOST_TEST(many.err == "castel: error: --poles 10: at most one per point, and " + yx + " has 4; give --poles 4 or fewer, or --interpolate\n");
   const Run nan = cli("fit " + yx + " --tol nan -o -");
   BOOST_TEST(nan.code == 2);
   BOOST_TEST(nan.err.find("--tol") != std::string::npos, nan.err);
@@ -392,7 +399,7 @@ BOOST_AUTO_TEST_CASE(convert_keeps_periodic_curves_in_files) {
   }
   const Run tol = cli("convert " + families + " x.stp --tol 1e-3");
   BOOST_TEST(tol.code == 2);
-  BOOST_TEST(tol.err == "castel: error: --tol needs --to bspline or --to bezier\n");
+  BOOST_TEST(tol.err == "castel: error: --tol needs --to bspline or --to bezier; add one, or leave --tol out\n");
 }
 
 BOOST_AUTO_TEST_CASE(eval_on_a_step_file_prints_only_json, *boost::unit_test::precondition(castel::test::have_real_files())) {
@@ -588,7 +595,8 @@ BOOST_AUTO_TEST_CASE(analyze_takes_the_files_unit_and_its_wires_closure) {
   const Run u = cli("analyze " + furlongs);
   BOOST_TEST(u.code == 2);
   BOOST_TEST(u.err == "castel: error: " + furlongs + ": units: 'furlong' is no length unit castel knows; give "
-                                                     "--tol-units file to take the tolerances in its own unit\n",
+                                                     "--tol-units file to take the tolerances in its own unit, or set the file's unit to one of those "
+                                                     "`castel analyze --help` lists\n",
              u.err);
   BOOST_TEST(cli("analyze " + furlongs + " --tol-units file").code == 0);
 }
@@ -616,7 +624,7 @@ BOOST_AUTO_TEST_CASE(analyze_gives_the_curvature_combs) {
   BOOST_TEST(file["curves"][4]["comb"][3]["curvature"] == 0.0);
   const Run text = cli("analyze " + sample + " --comb 4");
   BOOST_TEST(text.code == 2);
-  BOOST_TEST(text.err == "castel: error: --comb: the comb data is JSON; add --format json\n", text.err);
+  BOOST_TEST(text.err == "castel: error: --comb: the comb data is JSON; add --format json or --format jsonl\n", text.err);
 }
 
 // castel tessellate: DESIGN.md's JSON and more, the other formats well formed, errors exit 2.
@@ -812,7 +820,7 @@ BOOST_AUTO_TEST_CASE(tessellate_bad_input_exits_2) {
   BOOST_TEST(word.code == 2);
   const Run angle = cli("tessellate " + sample + " --tol 0.1 --angle 200");
   BOOST_TEST(angle.code == 2);
-  BOOST_TEST(angle.err == "castel: error: --angle = 200 must be in (0, 180] degrees\n");
+  BOOST_TEST(angle.err == "castel: error: --angle = 200 must be in (0, 180] degrees; e.g. --angle 15\n");
   const Run len = cli("tessellate " + sample + " --tol 0.1 --max-len 0");
   BOOST_TEST(len.code == 2);
   BOOST_TEST(len.err.rfind("castel: error: --max-len = 0 must be finite and > 0", 0) == 0u, len.err);
@@ -823,10 +831,10 @@ BOOST_AUTO_TEST_CASE(tessellate_bad_input_exits_2) {
   BOOST_TEST(curve.err.find("nosuch") != std::string::npos, curve.err);
   const Run view = cli("tessellate " + sample + " --tol 0.1 --format svg --view xz");
   BOOST_TEST(view.code == 2);
-  BOOST_TEST(view.err == "castel: error: --view xz: a planar document is drawn in its own plane (xy)\n");
+  BOOST_TEST(view.err == "castel: error: --view xz: a planar document is drawn in its own plane (xy); leave --view out\n");
   const Run json_view = cli("tessellate " + sample + " --tol 0.1 --view iso");
   BOOST_TEST(json_view.code == 2);
-  BOOST_TEST(json_view.err == "castel: error: --view iso: only --format svg draws a view\n");
+  BOOST_TEST(json_view.err == "castel: error: --view iso: only --format svg draws a view; add --format svg\n");
   // A tolerance far too fine for the coordinates is refused by the tessellation, naming the curve.
   const Run tiny = cli("tessellate " + sample + " --tol 1e-300");
   BOOST_TEST(tiny.code == 2);
@@ -936,13 +944,21 @@ BOOST_AUTO_TEST_CASE(analyze_batch_reports_bad_files_and_analyses_the_others) {
   args.push_back(missing);
   const Run r = cli("analyze --format jsonl --jobs 2" + joined(args));
   BOOST_TEST(r.code == 2, r.err);
+  // Every file has its line in the input order, the two bad ones {"file", "error"}.
   const auto objects = jsonl_objects(r.out);
-  BOOST_TEST(files_of(objects) == files, boost::test_tools::per_element());
+  std::vector<std::string> in_order = files;
+  in_order.insert(in_order.begin() + 1, bad);
+  in_order.push_back(missing);
+  BOOST_TEST(files_of(objects) == in_order, boost::test_tools::per_element());
+  BOOST_TEST(objects[1]["error"].get<std::string>().rfind("OCCT cannot read it as STEP", 0) == 0u, objects[1]);
+  BOOST_TEST(objects.back()["error"] == "no such file; check the path (a relative one starts from the current folder)");
+  for (std::size_t i = 0; i + 1 < objects.size(); ++i)
+    if (i != 1) BOOST_TEST(!objects[i].contains("error"), in_order[i]);
   // The car body in all three formats: the same joints (data/samples/README.md: 4 G0 joints).
-  BOOST_TEST(objects[0]["counts"] == objects[3]["counts"]);
-  BOOST_TEST(objects[2]["counts"] == objects[3]["counts"]);
+  BOOST_TEST(objects[0]["counts"] == objects[4]["counts"]);
+  BOOST_TEST(objects[3]["counts"] == objects[4]["counts"]);
   BOOST_TEST(r.err.find("castel: error: " + bad + ": ") != std::string::npos, r.err);
-  BOOST_TEST(r.err.find("castel: error: " + missing + ": no such file\n") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("castel: error: " + missing + ": no such file; check the path") != std::string::npos, r.err);
   BOOST_TEST(r.err.find("castel: error:", r.err.find(missing) + 1) == std::string::npos, r.err);  // two errors only
   // Text: every good file's summary, in order.
   files.resize(4);
@@ -1048,7 +1064,8 @@ BOOST_AUTO_TEST_CASE(analyze_a_directory) {
   const Run e = cli("analyze " + (dir / "empty").string());
   BOOST_TEST(e.code == 2);
   BOOST_TEST(e.err == "castel: error: " + (dir / "empty").string() +
-                          ": a directory without any .stp .step .igs .iges .brep or .json file\n");
+                          ": a directory without any .stp .step .igs .iges .brep or .json file; give another folder, or the "
+                          "files themselves\n");
 }
 
 // --jobs 1 and --jobs 2 print the same, in the input order.
@@ -1086,18 +1103,24 @@ BOOST_AUTO_TEST_CASE(analyze_batch_survives_a_crashing_reader) {
   BOOST_TEST(r.err.find("castel: error: " + stp + ": the reader died of signal 6 (SIGABRT); the other files were analysed\n") !=
                  std::string::npos,
              r.err);
-  const std::vector<std::string> rest{json, igs};
+  const std::vector<std::string> every{stp, json, igs};
+  const auto objects = jsonl_objects(r.out);
+  BOOST_TEST(files_of(objects) == every, boost::test_tools::per_element());
 #if CASTEL_TEST_WITH_OCCT
-  BOOST_TEST(files_of(jsonl_objects(r.out)) == rest, boost::test_tools::per_element());
-#else
-  BOOST_TEST(files_of(jsonl_objects(r.out)) == std::vector<std::string>{json});
+  BOOST_TEST(objects[0]["error"] == "the reader died of signal 6 (SIGABRT); the other files were analysed");
+  BOOST_TEST(!objects[2].contains("error"));
 #endif
   // The hook is honoured by the children only: a single file is read in this process.
   const Run alone = cli_with("analyze --format jsonl " + json, "CASTEL_TEST_CHILD_ABORT", "1");
   BOOST_TEST(alone.code == 0, alone.err);
   const Run all = cli_with("analyze --format jsonl " + stp + " " + json + " " + igs, "CASTEL_TEST_CHILD_ABORT", "1");
   BOOST_TEST(all.code == 2);
-  BOOST_TEST(files_of(jsonl_objects(all.out)) == std::vector<std::string>{json});
+  const auto both = jsonl_objects(all.out);
+  BOOST_TEST(files_of(both) == every, boost::test_tools::per_element());
+  BOOST_TEST(!both[1].contains("error"));
+#if CASTEL_TEST_WITH_OCCT
+  BOOST_TEST(both[2].contains("error"));
+#endif
 }
 
 // analyze --html: one self-contained page beside the text, for one file and for a batch.
@@ -1132,4 +1155,146 @@ BOOST_AUTO_TEST_CASE(every_subcommand_has_an_example) {
 #if CASTEL_TEST_WITH_VERIFY
   BOOST_TEST(cli("verify --help").out.find("castel verify --random") != std::string::npos);
 #endif
+}
+
+// Every error names the problem and where, and ends with what to do next (issue 8's
+// usability): a table of bad invocations, each exit 2, its message and its next step.
+BOOST_AUTO_TEST_CASE(errors_say_what_to_do_next) {
+  const std::string weights = write_tmp("zero_weight.json", R"({"castel": 1, "curves": [
+      {"kind": "bezier", "poles": [[0, 0], [1, 1]], "weights": [1, 0]}]})");
+  const std::string furlongs = write_tmp("furlongs2.json", R"({"castel": 1, "units": "furlong", "curves": [
+      {"kind": "polyline", "points": [[0, 0], [1, 0]]}]})");
+  const std::string two = write_tmp("two_points.csv", "0,0\n1,1\n");
+  const std::string missing = std::string(CASTEL_TEST_TMP) + "/missing.json";
+  struct Case {
+    std::string args, message, next;
+  };
+  const std::vector<Case> cases{
+      // CLI11's parse errors, each with the subcommand's --help.
+      {"", "A subcommand is required", "; run `castel --help`"},
+      {"eval", "eval: FILE is required", "; run `castel eval --help`"},
+      {"eval " + sample + " --n 1", "eval: --n: Value 1 not in range 2 to 10000000", "; run `castel eval --help`"},
+      {"analyze " + sample + " --bogus", "analyze: The following argument was not expected: --bogus",
+       "; run `castel analyze --help`"},
+      {"analyze " + sample + " --tol-pos -1", "analyze: --tol-pos: '-1' is not a number > 0",
+       "; give one, e.g. --tol-pos 0.01; run `castel analyze --help`"},
+      {"analyze " + sample + " --timeout soon", "analyze: --timeout: 'soon' is not a number >= 0",
+       "; give one, e.g. --timeout 60; run `castel analyze --help`"},
+      {"analyze " + sample + " --tol-units furlong", "analyze: --tol-units: furlong not in {file,",
+       "; run `castel analyze --help`"},
+      // Files.
+      {"eval " + missing + " --n 3", missing + ": cannot open the file",
+       "; check the path (a relative one starts from the current folder)"},
+      {"info " CASTEL_SOURCE_DIR "/README.md", "README.md: unknown file type '.md'",
+       "; name the file with one of those extensions if it is one"},
+      {"convert " + sample + " out.dxf", "out.dxf: convert writes curve documents",
+       "; name the output with one of those extensions, or '-' for standard output"},
+      {"convert " + sample + " /nonexistent/out.json", "/nonexistent/out.json: cannot open for writing",
+       "; check that the folder exists and that you may write there"},
+      {"sample -o /proc/castel_sample", "-o: /proc/castel_sample: cannot make the folder",
+       "; give -o a folder you may write to"},
+      // Document validation from the kernel and the JSON reader: kept, with the next step.
+      {"eval " + weights + " --n 3", weights + ": curves[0].weights[1] = 0 must be finite and > 0",
+       "; fix that field of " + weights +
+           " (data/samples/families.json in castel's sources has an example of every kind of curve)"},
+      {"analyze " + furlongs, furlongs + ": units: 'furlong' is no length unit castel knows",
+       "; give --tol-units file to take the tolerances in its own unit, or set the file's unit to one of those "
+       "`castel analyze --help` lists"},
+      // Curves and parameters.
+      {"eval " + sample + " --n 3 --curve nosuch", "no curve is named 'nosuch'",
+       "; run `castel info " + sample + "` to list its curves (--curve takes a name or a 0-based index)"},
+      {"tessellate " + sample + " --tol 0.1 --curve 99", "curve 99 does not exist: the document has 6 curves",
+       "; run `castel info " + sample + "` to list its curves (--curve takes a name or a 0-based index)"},
+      {"eval " + sample, "eval needs --at T[,T...] or --n N", "; e.g. castel eval " + sample + " --n 5"},
+      {"eval " + sample + " --at 5 --curve boot", "curve boot: --at[0]: t = 5 is outside the domain [0, 3]",
+       "; give parameters inside it, or --extrapolate clamp or extend"},
+      // Options that do not go together, and their syntax.
+      {"analyze " + sample + " --comb 4", "--comb: the comb data is JSON", "; add --format json or --format jsonl"},
+      {"analyze " + sample + " --shard 2", "--shard: '2' is not K/N (shard K of N, 1 <= K <= N)", ", e.g. --shard 2/8"},
+      {"tessellate " + sample + " --tol 0.1 --view iso", "--view iso: only --format svg draws a view",
+       "; add --format svg"},
+      // Tessellation limits.
+      {"tessellate " + sample + " --tol 0", "--tol = 0 must be finite and > 0",
+       "; give --tol a positive number, e.g. --tol 0.01"},
+      {"tessellate " + sample + " --tol 1e-300", "curve hood: tolerance = 1e-300 is below what doubles resolve",
+       "; give a larger --tol (in the file's units)"},
+      // Fitting.
+      {"fit " + two + " -o fit.json", "fit needs one of --interpolate, --tol X, --poles N",
+       "; e.g. castel fit " + two + " --tol 0.01 -o fit.json"},
+      {"fit " + two + " --interpolate -o -", two + ": points: degree 3 needs at least 4, got 2",
+       "; give more points or a lower --degree"},
+      {"fit " + sample + " --tol 0.1 -o -", sample + ": the object has no \"points\"",
+       " (a curve document goes to castel eval, not fit)"},
+  };
+  BOOST_TEST(cases.size() >= 15u);
+  for (const auto& c : cases) {
+    const Run r = cli(c.args);
+    BOOST_TEST(r.code == 2, c.args);
+    BOOST_TEST(r.err.rfind("castel: error: ", 0) == 0u, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+    const std::string tail = c.next + "\n";
+    BOOST_TEST((r.err.size() >= tail.size() && r.err.compare(r.err.size() - tail.size(), tail.size(), tail) == 0),
+               c.args << ": " << r.err);
+    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1, c.args << ": " << r.err);  // one line
+  }
+}
+
+// json and jsonl give a file that could not be analysed its own entry, {"file", "error"}, in
+// the input order; the error is on stderr too.
+BOOST_AUTO_TEST_CASE(analyze_json_gives_failed_files_an_entry) {
+  const std::string missing = std::string(CASTEL_TEST_TMP) + "/missing_for_json.json";
+  const std::string why = "cannot open the file (missing, a directory, or unreadable); check the path (a relative one "
+                          "starts from the current folder)";
+  const Run j = cli("analyze --format json " + missing + " " + sample);
+  BOOST_TEST(j.code == 2);
+  const auto doc = nlohmann::json::parse(j.out);
+  BOOST_TEST_REQUIRE(doc["files"].size() == 2u);
+  BOOST_TEST(doc["files"][0] == (nlohmann::json{{"file", missing}, {"error", why}}));
+  BOOST_TEST(doc["files"][1]["file"] == sample);
+  BOOST_TEST(!doc["files"][1].contains("error"));
+  BOOST_TEST(j.err == "castel: error: " + missing + ": " + why + "\n");
+  const Run l = cli("analyze --format jsonl " + sample + " " + missing);
+  BOOST_TEST(l.code == 2);
+  const auto lines = jsonl_objects(l.out);
+  BOOST_TEST_REQUIRE(lines.size() == 2u);
+  BOOST_TEST(lines[0] == doc["files"][1]);
+  BOOST_TEST(lines[1] == doc["files"][0]);
+  // One file alone, analysed in this process: its line too.
+  const Run one = cli("analyze --format jsonl " + missing);
+  BOOST_TEST(one.code == 2);
+  BOOST_TEST(jsonl_objects(one.out) == std::vector<nlohmann::json>{doc["files"][0]});
+  BOOST_TEST(one.err == j.err);
+  // Text prints nothing for it.
+  const Run text = cli("analyze " + missing);
+  BOOST_TEST(text.code == 2);
+  BOOST_TEST(text.out.empty());
+  BOOST_TEST(text.err == j.err);
+}
+
+// A child that gives no answer within --timeout is killed (SIGKILL) and reaped, and reported
+// as that file's error; the batch goes on. CASTEL_TEST_CHILD_HANG makes that file's child
+// say its pid and sleep.
+BOOST_AUTO_TEST_CASE(analyze_batch_kills_a_hanging_reader) {
+  const std::string stp = samples_dir + "carbody.stp", igs = samples_dir + "carbody.igs",
+                    json = samples_dir + "lecture.json";
+  const Run r = cli_with("analyze --format jsonl --timeout 1 " + stp + " " + json + " " + igs, "CASTEL_TEST_CHILD_HANG",
+                         "carbody.stp");
+  BOOST_TEST(r.code == 2);
+  const std::string why = "no answer after 1 s; killed. Raise --timeout or check the file";
+  BOOST_TEST(r.err.find("castel: error: " + stp + ": " + why + "\n") != std::string::npos, r.err);
+  const auto objects = jsonl_objects(r.out);
+  BOOST_TEST_REQUIRE(objects.size() == 3u);
+  BOOST_TEST(objects[0] == (nlohmann::json{{"file", stp}, {"error", why}}));
+  BOOST_TEST(!objects[1].contains("error"));
+#if CASTEL_TEST_WITH_OCCT
+  BOOST_TEST(!objects[2].contains("error"), objects[2].dump().substr(0, 200));
+#endif
+  // The child said its pid; it is gone (killed and waited for), not left sleeping.
+  const std::string said = "castel: test: child ";
+  const auto at = r.err.find(said);
+  BOOST_TEST_REQUIRE(at != std::string::npos, r.err);
+  const pid_t pid = static_cast<pid_t>(std::stol(r.err.substr(at + said.size())));
+  BOOST_TEST(pid > 0);
+  BOOST_TEST(::kill(pid, 0) == -1);
+  BOOST_TEST(errno == ESRCH);
 }

@@ -6,8 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
+#include <optional>
+#include <thread>
 #include <csignal>
 #include <cstring>
 
@@ -53,13 +57,25 @@ struct SpawnActions {
   SpawnActions& operator=(const SpawnActions&) = delete;
 };
 
-// Reads both pipes until both are closed; poll, so that a child filling one pipe while the
-// parent waits on the other cannot deadlock.
-void drain(Pipe& out, Pipe& err, ChildOutcome& r) {
+using Clock = std::chrono::steady_clock;
+
+// Milliseconds left until the deadline, for poll: -1 (no limit) without one, else >= 0.
+int poll_timeout(const std::optional<Clock::time_point>& deadline) {
+  if (!deadline) return -1;
+  const auto left = std::chrono::ceil<std::chrono::milliseconds>(*deadline - Clock::now()).count();
+  return static_cast<int>(std::clamp<long long>(left, 0, 60'000));
+}
+
+bool past(const std::optional<Clock::time_point>& deadline) { return deadline && Clock::now() >= *deadline; }
+
+// Reads both pipes until both are closed or the deadline passes (false); poll, so that a
+// child filling one pipe while the parent waits on the other cannot deadlock.
+bool drain(Pipe& out, Pipe& err, ChildOutcome& r, const std::optional<Clock::time_point>& deadline) {
   std::array<char, 65536> buf;
   while (out.read >= 0 || err.read >= 0) {
+    if (past(deadline)) return false;
     std::array<pollfd, 2> fds{pollfd{out.read, POLLIN, 0}, pollfd{err.read, POLLIN, 0}};
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
+    if (::poll(fds.data(), fds.size(), poll_timeout(deadline)) < 0) {
       if (errno == EINTR) continue;
       throw Error(std::string("cannot read from the child process: ") + std::strerror(errno));
     }
@@ -73,11 +89,21 @@ void drain(Pipe& out, Pipe& err, ChildOutcome& r) {
         p.close_read();
     }
   }
+  return true;
+}
+
+// waitpid, retried on EINTR; with WNOHANG, 0 while the child runs.
+pid_t wait_for(pid_t pid, int& status, int flags) {
+  for (;;) {
+    const pid_t got = ::waitpid(pid, &status, flags);
+    if (got >= 0) return got;
+    if (errno != EINTR) throw Error(std::string("cannot wait for the child process: ") + std::strerror(errno));
+  }
 }
 
 }  // namespace
 
-ChildOutcome run_self(const std::vector<std::string>& arguments) {
+ChildOutcome run_self(const std::vector<std::string>& arguments, double timeout_seconds) {
   Pipe out, err;
   SpawnActions a;
   posix_spawn_file_actions_addopen(&a.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -92,11 +118,22 @@ ChildOutcome run_self(const std::vector<std::string>& arguments) {
     throw Error(std::string("cannot start a child process (/proc/self/exe): ") + std::strerror(e));
   out.close_write();
   err.close_write();
+  std::optional<Clock::time_point> deadline;
+  if (timeout_seconds > 0)
+    deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_seconds));
   ChildOutcome r;
-  drain(out, err, r);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw Error(std::string("cannot wait for the child process: ") + std::strerror(errno));
+  bool answered = drain(out, err, r, deadline);
+  // Its output closed, it may still not exit: wait for it until the deadline too.
+  while (answered && wait_for(pid, status, deadline ? WNOHANG : 0) == 0) {
+    if (past(deadline)) answered = false;
+    else std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!answered) {  // killed and reaped: no zombie is left
+    ::kill(pid, SIGKILL);
+    wait_for(pid, status, 0);
+    r.timed_out = true;
+  }
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   return r;

@@ -11,13 +11,15 @@ namespace castel::cli {
 struct ChildOutcome {
   int exit_code = -1;  // the child's exit status, or -1 when it died of a signal
   int signal = 0;      // the signal it died of, 0 when it exited
+  bool timed_out = false;  // it gave no answer within the timeout and was killed (SIGKILL)
   std::string out, err;
 };
 
 /// Runs this executable with `arguments` (argv[1]...), its standard input /dev/null, and
-/// returns its exit and everything it wrote to stdout and stderr. A failure to start it is
-/// a castel::Error.
-ChildOutcome run_self(const std::vector<std::string>& arguments);
+/// returns its exit and everything it wrote to stdout and stderr. A child still running
+/// `timeout_seconds` after its start (0: no limit) is killed with SIGKILL and reaped, and
+/// its outcome says so. A failure to start it is a castel::Error.
+ChildOutcome run_self(const std::vector<std::string>& arguments, double timeout_seconds = 0);
 
 /// "signal 11 (SIGSEGV)".
 std::string describe_signal(int signal);

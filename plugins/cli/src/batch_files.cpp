@@ -27,9 +27,9 @@ std::vector<std::string> files_inside(const std::string& directory) {
   fs::recursive_directory_iterator it(directory, fs::directory_options::skip_permission_denied, ec), end;
   for (; !ec && it != end; it.increment(ec))
     if (std::error_code e; it->is_regular_file(e) && is_read_by_castel(it->path())) files.push_back(it->path().string());
-  if (ec) throw Error(directory + ": cannot list the directory: " + ec.message());
+  if (ec) throw Error(directory + ": cannot list the directory: " + ec.message() + "; check that you may read it");
   if (files.empty())
-    throw Error(directory + ": a directory without any .stp .step .igs .iges .brep or .json file");
+    throw Error(directory + ": a directory without any .stp .step .igs .iges .brep or .json file; give another folder, or the files themselves");
   std::sort(files.begin(), files.end());
   return files;
 }

@@ -1,6 +1,6 @@
 // castel analyze [FILE|DIR...] [--preset occt|class-a] [--tol-pos X] [--tol-units U]
 // [--tol-angle DEG] [--tol-curv REL] [--tol-deriv REL] [--format text|json|jsonl]
-// [--fail-on LEVEL] [--worst N] [--comb N] [--html OUT] [--jobs N] [--shard K/N]: the
+// [--fail-on LEVEL] [--worst N] [--comb N] [--html OUT] [--jobs N] [--shard K/N] [--timeout SEC]: the
 // continuity at every wire joint, interior knot and seam (document_continuity.hpp), worst
 // first; a batch in parallel, each STEP/IGES/BREP file in a child process (batch_run.hpp).
 #include <sys/resource.h>
@@ -32,6 +32,8 @@
 #include "document_continuity.hpp"
 #include "html_report.hpp"
 #include "input.hpp"
+#include "next_steps.hpp"
+#include "option_checks.hpp"
 
 namespace castel::cli {
 
@@ -50,6 +52,7 @@ struct AnalyzeOptions {
   InputOptions input;
   std::size_t jobs = 0;  // 0: default_jobs()
   std::optional<std::string> shard;
+  double timeout = 600;  // seconds a batch child may take; 0: no limit
   bool child = false;  // analyse one FILE for a batch run's parent and write its result only
 };
 
@@ -243,6 +246,11 @@ std::vector<std::string> child_arguments(const std::string& file, const AnalyzeO
 // error: its own message (exit 2), or the signal it died of.
 FileResult child_result(const std::string& file, const AnalyzeOptions& o, ChildOutcome c) {
   FileResult r{file, "", nullptr, c.exit_code == 1, "", ""};
+  if (c.timed_out) {
+    r.notes = std::move(c.err);
+    r.error = fmt::format("no answer after {} s; killed. Raise --timeout or check the file", o.timeout);
+    return r;
+  }
   constexpr std::string_view error_prefix = "castel: error: ";
   if (const auto at = c.err.rfind(error_prefix); c.exit_code == 2 && at != std::string::npos &&
                                                  (at == 0 || c.err[at - 1] == '\n')) {
@@ -270,6 +278,13 @@ std::string error_line(const FileResult& r) {
   return "castel: error: " + (r.error.rfind(r.file, 0) == 0 ? r.error : r.file + ": " + r.error) + "\n";
 }
 
+// A file that could not be analysed, in json and jsonl: {"file": FILE, "error": what} (what
+// without the file's name, which "file" gives).
+nlohmann::json error_json(const FileResult& r) {
+  const std::string prefix = r.file + ": ";
+  return {{"file", r.file}, {"error", r.error.rfind(prefix, 0) == 0 ? r.error.substr(prefix.size()) : r.error}};
+}
+
 void write_all(int fd, const std::string& text) {
   for (std::size_t at = 0; at < text.size();) {
     const ssize_t n = ::write(fd, text.data() + at, text.size() - at);
@@ -292,7 +307,8 @@ Action add_analyze(CLI::App& app) {
                   "tolerances: occt (LocalAnalysis's defaults: 0.001 mm, 0.0573 deg, 1%) or class-a (0.001 mm, "
                   "0.01 deg, 0.5%)")
       ->check(CLI::IsMember({"occt", "class-a"}));
-  sub->add_option("--tol-pos", o->tol_pos, "gap tolerance, in --tol-units (default 0.001)")->check(CLI::PositiveNumber);
+  sub->add_option("--tol-pos", o->tol_pos, "gap tolerance, in --tol-units (default 0.001)")
+      ->check(positive_number("--tol-pos 0.01"));
   std::vector<std::string> unit_names{"file"};
   for (const auto& u : length_units) unit_names.emplace_back(u.name);
   sub->add_option("--tol-units", o->tol_units,
@@ -300,11 +316,12 @@ Action add_analyze(CLI::App& app) {
                   "or 'file' to take it in each file's unit")
       ->check(CLI::IsMember(unit_names));
   sub->add_option("--tol-angle", o->tol_angle_deg, "angle tolerance in degrees (occt: 0.0573, i.e. 0.001 rad)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--tol-curv", o->tol_curv, "relative curvature tolerance (occt: 0.01)")->check(CLI::PositiveNumber);
+      ->check(positive_number("--tol-angle 0.1"));
+  sub->add_option("--tol-curv", o->tol_curv, "relative curvature tolerance (occt: 0.01)")
+      ->check(positive_number("--tol-curv 0.01"));
   sub->add_option("--tol-deriv", o->tol_deriv,
                   "relative tolerance on the derivatives D1..D3 for C1..C3 (occt: 0.001, class-a: 0.0001)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number("--tol-deriv 0.001"));
   sub->add_option("--format", o->format,
                   "text (default), json, or jsonl (one JSON object per file and line, as each completes)")
       ->check(CLI::IsMember({"text", "json", "jsonl"}));
@@ -318,12 +335,18 @@ Action add_analyze(CLI::App& app) {
                   "also write a self-contained HTML page: every curve with its curvature comb, the places coloured "
                   "by the G they reach, the table worst first");
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
-  sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
+  sub->add_option("--timeout", o->timeout,
+                  "seconds a STEP, IGES or BREP file of a batch may take (default 600; 0: no limit); a reader "
+                  "still running then is killed and that file reported")
+      ->check(positive_number("--timeout 60", true));
   sub->add_option("--shard", o->shard,
                   "K/N: analyse shard K of N (1 <= K <= N): of the sorted, de-duplicated files, those whose index i "
                   "(from 0) has i % N == K - 1; the N shards together take every file once");
   // For the batch run's children; CASTEL_TEST_CHILD_ABORT=1 (or =a file's base name), a test
-  // hook, makes such a child abort as a crashing reader would.
+  // hook, makes such a child abort as a crashing reader would, and CASTEL_TEST_CHILD_HANG
+  // makes it hang (it says its pid on stderr and sleeps) as a reader in an endless loop would.
   sub->add_flag("--child", o->child, "analyse one FILE for a batch run, in a child process")->group("");
   sub->footer(
       "Examples:\n"
@@ -336,9 +359,10 @@ Action add_analyze(CLI::App& app) {
       "of OCCT's reader costs that file only; results print in the input order; a progress bar\n"
       "shows on stderr when it is a terminal. Exit codes: 0 every file analysed and no place below\n"
       "--fail-on; 1 a place is below --fail-on; 2 a file could not be analysed (each reported on\n"
-      "stderr; the others are analysed and printed) or the arguments are wrong.");
+      "stderr, and in json and jsonl as {\"file\", \"error\"}; the others are analysed and printed)\n"
+      "or the arguments are wrong.");
   return [o]() {
-    if (o->comb > 0 && o->format == "text") throw Error("--comb: the comb data is JSON; add --format json");
+    if (o->comb > 0 && o->format == "text") throw Error("--comb: the comb data is JSON; add --format json or --format jsonl");
     std::vector<std::string> files = expand_directories(o->files);
     if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/carbody.json");
     if (o->shard) files = take_shard(std::move(files), parse_shard(*o->shard));
@@ -435,31 +459,38 @@ Action add_analyze(CLI::App& app) {
     };
     if (o->child) {
       const int result_fd = reserve_stdout_for_result();
-      if (const char* hook = std::getenv("CASTEL_TEST_CHILD_ABORT");
-          hook && (std::string(hook) == "1" || std::filesystem::path(files[0]).filename() == hook)) {
+      const auto hooked = [&](const char* name) {
+        const char* hook = std::getenv(name);
+        return hook && (std::string(hook) == "1" || std::filesystem::path(files[0]).filename() == hook);
+      };
+      if (hooked("CASTEL_TEST_CHILD_ABORT")) {
         const rlimit no_core{0, 0};
         ::setrlimit(RLIMIT_CORE, &no_core);  // a test: no core file
         std::abort();
+      }
+      if (hooked("CASTEL_TEST_CHILD_HANG")) {
+        std::cerr << "castel: test: child " << ::getpid() << " hangs" << std::endl;
+        for (;;) ::pause();
       }
       const FileResult r = analyse_here(files[0]);
       write_all(result_fd, o->format == "text" ? r.text : r.json.dump() + "\n");
       return r.below_fail_on ? 1 : 0;
     }
-    // A single file is analysed here, its errors thrown; in a batch, a file's error is its result.
+    // A single file is analysed here; in a batch, STEP, IGES and BREP files in children. A
+    // file's error is its result, with what to do next.
     const bool batch = files.size() > 1;
     std::vector<FileResult> results(files.size());  // every file's result, in the input order
     const auto analyse = [&](std::size_t i) {
-      if (!batch) {
-        results[i] = analyse_here(files[i]);
-        return;
-      }
       try {
-        results[i] = is_occt_file(files[i]) ? child_result(files[i], *o, run_self(child_arguments(files[i], *o)))
-                                            : analyse_here(files[i]);
+        results[i] = batch && is_occt_file(files[i])
+                         ? child_result(files[i], *o, run_self(child_arguments(files[i], *o), o->timeout))
+                         : analyse_here(files[i]);
       } catch (const std::bad_alloc&) {
         results[i] = FileResult{files[i], "", nullptr, false, "out of memory", ""};
+      } catch (const Error& e) {
+        results[i] = FileResult{files[i], "", nullptr, false, with_next_step(e.what(), "analyze", files[i]), ""};
       } catch (const std::exception& e) {
-        results[i] = FileResult{files[i], "", nullptr, false, e.what(), ""};
+        results[i] = FileResult{files[i], "", nullptr, false, std::string("internal: ") + e.what(), ""};
       }
     };
     bool failed = false, unreadable = false;
@@ -469,9 +500,9 @@ Action add_analyze(CLI::App& app) {
       if (!r.error.empty()) std::cerr << error_line(r);
       unreadable = unreadable || !r.error.empty();
       failed = failed || r.below_fail_on;
+      if (o->format == "jsonl") write_output("", (r.error.empty() ? r.json : error_json(r)).dump() + "\n");
       if (!r.error.empty()) return;
       if (o->format == "text") write_output("", r.text);
-      if (o->format == "jsonl") write_output("", r.json.dump() + "\n");
     };
     if (batch) {
       run_in_order(files, o->jobs > 0 ? o->jobs : default_jobs(), analyse, emit);
@@ -481,8 +512,7 @@ Action add_analyze(CLI::App& app) {
     }
     if (o->format == "json") {
       nlohmann::json out_files = nlohmann::json::array();
-      for (const auto& r : results)
-        if (r.error.empty()) out_files.push_back(r.json);
+      for (const auto& r : results) out_files.push_back(r.error.empty() ? r.json : error_json(r));
       write_output("", nlohmann::json{{"files", std::move(out_files)}}.dump(2) + "\n");
     }
     // The page draws the measured curves, so the files analysed are measured again here (a

@@ -12,6 +12,7 @@
 #include "castel/format.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "option_checks.hpp"
 
 namespace castel::cli {
 
@@ -57,7 +58,7 @@ DocumentOf<D> convert(const DocumentOf<D>& in, const ConvertOptions& o, std::str
       if (!warning.empty()) std::cerr << "castel: warning: " << who << ": " << warning << "\n";
       if (o.tol >= 0 && error > o.tol)
         throw Error(who + ": its conversion moves it by " + fmt_number(error) + ", more than --tol " +
-                    fmt_number(o.tol));
+                    fmt_number(o.tol) + "; give --tol " + fmt_number(error) + " or more, or leave --tol out");
     };
     if (o.to == "bspline") {
       auto converted = as_bspline<D>(c.curve);
@@ -141,11 +142,11 @@ Action add_convert(CLI::App& app) {
   sub->add_option("--tol", o->tol,
                   "allowed change of each curve in model units: inexact conversions must stay within "
                   "it, and B-spline knots that can go within it are removed (default: exact only)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(positive_number("--tol 1e-6", true));
   auto* tol = sub->get_option("--tol");
   return [o, to, tol]() {
     if (to->count() == 0) o->to = is_occt_file(o->input) || is_occt_file(o->output) ? "keep" : "bspline";
-    if (o->to == "keep" && tol->count() > 0) throw Error("--tol needs --to bspline or --to bezier");
+    if (o->to == "keep" && tol->count() > 0) throw Error("--tol needs --to bspline or --to bezier; add one, or leave --tol out");
     require_document_output(o->output, "convert", true);
     const Document in = read_input(o->input, o->input_options);
     std::string report;

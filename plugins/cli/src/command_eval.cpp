@@ -62,7 +62,11 @@ std::vector<CurveSamples> evaluate_document(const DocumentOf<D>& doc, const Eval
       try {
         d = derivatives_of<D>(c.curve, t, o.derivs, policy);
       } catch (const Error& e) {
-        throw Error("curve " + cs.name + ": --at[" + std::to_string(i) + "]: " + e.what());
+        const std::string what = e.what();
+        throw Error("curve " + cs.name + ": --at[" + std::to_string(i) + "]: " + what +
+                    (what.find("outside the domain") != std::string::npos
+                         ? "; give parameters inside it, or --extrapolate clamp or extend"
+                         : what.find("NaN") != std::string::npos ? "; give numbers: --at 0,0.5,1" : ""));
       }
       Sample s{t, !dom.contains(t), {}};
       for (const auto& v : d) {
@@ -142,7 +146,7 @@ Action add_eval(CLI::App& app) {
       ->check(CLI::IsMember({"error", "clamp", "extend"}));
   sub->add_option("-o,--output", o->output, "write to this file instead of standard output");
   return [o, at, n]() {
-    if (at->count() == 0 && n->count() == 0) throw Error("eval needs --at T[,T...] or --n N");
+    if (at->count() == 0 && n->count() == 0) throw Error("eval needs --at T[,T...] or --n N; e.g. castel eval " + o->file + " --n 5");
     const Document doc = read_input(o->file, o->input);
     const int dim = doc.index() == 0 ? 2 : 3;
     const auto samples = std::visit([&](const auto& d) { return evaluate_document(d, *o); }, doc);

@@ -16,6 +16,7 @@
 #include "castel/json/document_json.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "option_checks.hpp"
 #include "point_input.hpp"
 
 namespace castel::cli {
@@ -84,7 +85,7 @@ Action add_fit(CLI::App& app) {
   sub->add_option("--degree", o->degree, "degree (default 3)")->check(CLI::Range(1, 25));
   auto* interp = sub->add_flag("--interpolate", o->interpolate, "pass through every point");
   auto* tol = sub->add_option("--tol", o->tol, "largest distance e_i allowed, in model units")
-                  ->check(CLI::PositiveNumber);
+                  ->check(positive_number("--tol 0.01"));
   auto* poles = sub->add_option("--poles", o->poles, "least squares with this many poles")
                     ->check(CLI::Range(2, 1'000'000));
   interp->excludes(tol)->excludes(poles);
@@ -98,9 +99,9 @@ Action add_fit(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json"}));
   return [o, interp, tol, poles]() {
     if (interp->count() + tol->count() + poles->count() != 1)
-      throw Error("fit needs one of --interpolate, --tol X, --poles N");
+      throw Error("fit needs one of --interpolate, --tol X, --poles N; e.g. castel fit " + o->points + " --tol 0.01 -o " + o->output);
     if (tol->count() > 0 && !(std::isfinite(o->tol) && o->tol > 0))
-      throw Error("--tol " + fmt_number(o->tol) + " must be a finite number > 0");
+      throw Error("--tol " + fmt_number(o->tol) + " must be a finite number > 0; e.g. --tol 0.01");
     require_document_output(o->output, "fit", true);
     const auto set = read_points(o->points);
     std::string text;
@@ -110,10 +111,11 @@ Action add_fit(CLI::App& app) {
           if (poles->count() > 0) {
             if (o->poles < o->degree + 1)
               throw Error("--poles " + std::to_string(o->poles) + ": degree " + std::to_string(o->degree) +
-                          " needs at least " + std::to_string(o->degree + 1));
+                          " needs at least " + std::to_string(o->degree + 1) + "; give more --poles or a lower --degree");
             if (static_cast<std::size_t>(o->poles) > s.points.size())
               throw Error("--poles " + std::to_string(o->poles) + ": at most one per point, and " +
-                          o->points + " has " + std::to_string(s.points.size()));
+                          o->points + " has " + std::to_string(s.points.size()) + "; give --poles " +
+                          std::to_string(s.points.size()) + " or fewer, or --interpolate");
           }
           Fit<D> f = [&] {
             try {

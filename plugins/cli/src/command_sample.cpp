@@ -26,7 +26,7 @@ Action add_sample(CLI::App& app) {
   return [dir]() {
     std::error_code error;
     std::filesystem::create_directories(*dir, error);
-    if (error) throw Error("-o: " + *dir + ": cannot make the folder: " + error.message());
+    if (error) throw Error("-o: " + *dir + ": cannot make the folder: " + error.message() + "; give -o a folder you may write to");
     const Document doc = carbody_sample();
     const auto& d = std::get<DocumentOf<3>>(doc);
     const std::string what = fmt::format("{} curves, {} wires", d.curves.size(), d.wires.size());

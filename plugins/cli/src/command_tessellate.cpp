@@ -58,7 +58,7 @@ struct TessellatedDocument {
 };
 
 void check_positive(double x, const char* option, const char* what) {
-  if (!std::isfinite(x) || !(x > 0)) throw Error(fmt::format("{} = {} must be finite and > 0 ({})", option, fmt_number(x), what));
+  if (!std::isfinite(x) || !(x > 0)) throw Error(fmt::format("{0} = {1} must be finite and > 0 ({2}); give {0} a positive number, e.g. {0} 0.01", option, fmt_number(x), what));
 }
 
 TessellationOptions tessellation_options(const TessellateCommand& c) {
@@ -67,7 +67,7 @@ TessellationOptions tessellation_options(const TessellateCommand& c) {
   o.tolerance = c.tol;
   if (c.angle_deg) {
     if (!std::isfinite(*c.angle_deg) || !(*c.angle_deg > 0) || *c.angle_deg > 180)
-      throw Error("--angle = " + fmt_number(*c.angle_deg) + " must be in (0, 180] degrees");
+      throw Error("--angle = " + fmt_number(*c.angle_deg) + " must be in (0, 180] degrees; e.g. --angle 15");
     o.max_angle_deg = c.angle_deg;
   }
   if (c.max_len) {
@@ -282,8 +282,8 @@ std::string as_svg(const TessellatedDocument<D>& d, const TessellateCommand& c) 
 template <int D>
 std::string render(const DocumentOf<D>& doc, const TessellateCommand& c) {
   if (c.view != "auto") {
-    if (c.format != "svg") throw Error("--view " + c.view + ": only --format svg draws a view");
-    if (D == 2 && c.view != "xy") throw Error("--view " + c.view + ": a planar document is drawn in its own plane (xy)");
+    if (c.format != "svg") throw Error("--view " + c.view + ": only --format svg draws a view; add --format svg");
+    if (D == 2 && c.view != "xy") throw Error("--view " + c.view + ": a planar document is drawn in its own plane (xy); leave --view out");
   }
   const TessellatedDocument<D> d = tessellate_document(doc, c);
   if (c.format == "csv") return as_csv(d);

@@ -423,7 +423,7 @@ Action add_verify(CLI::App& app) {
   sub->add_option("--perturb", o->perturb, "testing: move the kernel's points by this fraction of the size")
       ->group("");  // hidden: it exists so that a test can show verify failing
   return [o]() {
-    if (o->files.empty() && o->random == 0) throw Error("verify needs FILE... or --random N");
+    if (o->files.empty() && o->random == 0) throw Error("verify needs FILE... or --random N; e.g. castel verify --random 100 --seed 1");
     std::vector<CurveResult> results;
     std::size_t skipped = 0;
     for (const auto& f : o->files) {

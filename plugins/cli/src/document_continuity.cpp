@@ -68,11 +68,12 @@ double position_in_document_units(double position, const std::string& tolerance_
                                   const std::string& document_units, const std::string& file) {
   if (tolerance_units == "file") return position;
   const auto from = find_length_unit(tolerance_units);
-  if (!from) throw Error("--tol-units: '" + tolerance_units + "' is no length unit castel knows");
+  if (!from) throw Error("--tol-units: '" + tolerance_units + "' is no length unit castel knows; `castel analyze --help` lists them");
   const auto to = find_length_unit(document_units);
   if (!to)
     throw Error(file + ": units: '" + document_units +
-                "' is no length unit castel knows; give --tol-units file to take the tolerances in its own unit");
+                "' is no length unit castel knows; give --tol-units file to take the tolerances in its own unit, "
+                "or set the file's unit to one of those `castel analyze --help` lists");
   return position * (from->millimetres / to->millimetres);
 }
 

@@ -33,7 +33,8 @@ std::string lower_extension(const std::string& path) {
 #if !CASTEL_CLI_WITH_OCCT
 [[noreturn]] void no_occt(const std::string& path) {
   throw Error(path + ": ." + lower_extension(path) +
-              " files need the OCCT adapter, which this build of castel does not have (CASTEL_WITH_OCCT=OFF)");
+              " files need the OCCT adapter, which this build of castel does not have (CASTEL_WITH_OCCT=OFF); build castel with "
+              "-DCASTEL_WITH_OCCT=ON, or convert the file to .json with a castel that has it");
 }
 #endif
 
@@ -58,7 +59,8 @@ Document read_input(const std::string& path, const InputOptions& options) {
 #endif
   }
   throw Error(path + ": unknown file type '." + ext +
-              "': castel reads .json curve documents and .stp .step .igs .iges .brep files");
+              "': castel reads .json curve documents and .stp .step .igs .iges .brep files; name the file with "
+              "one of those extensions if it is one");
 }
 
 void require_document_output(const std::string& path, const std::string& command, bool files_too) {
@@ -70,7 +72,8 @@ void require_document_output(const std::string& path, const std::string& command
     return;
   }
   throw Error(path + ": " + command + " writes curve documents (.json" +
-              (files_too ? ", .stp .step .igs .iges .brep)" : ")"));
+              (files_too ? ", .stp .step .igs .iges .brep)" : ")") +
+              "; name the output with one of those extensions, or '-' for standard output");
 }
 
 void write_document_output(const std::string& path, const Document& doc) {

@@ -7,6 +7,27 @@
 
 #include "castel/error.hpp"
 #include "commands.hpp"
+#include "next_steps.hpp"
+
+namespace {
+
+// The subcommand on the command line, if any: the one parsed, or being parsed when parsing failed.
+const CLI::App* chosen_subcommand(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (sub->parsed()) return sub;
+  return nullptr;
+}
+
+// The one file the subcommand reads (its FILE, IN or POINTS), or "" when it has none or several.
+std::string file_argument(const CLI::App* sub) {
+  if (sub == nullptr) return "";
+  for (const char* name : {"FILE", "IN", "POINTS"})
+    if (const CLI::Option* o = sub->get_option_no_throw(name); o != nullptr && o->results().size() == 1)
+      return o->results()[0];
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"castel: a curve kernel for CAD. Bezier, Hermite, Lagrange, B-spline and NURBS curves:\n"
@@ -34,15 +55,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "castel: error: " << e.what() << "\n(run 'castel --help' for usage)\n";
+    // CLI11's message, where it is (the subcommand) and where to read more.
+    const CLI::App* sub = chosen_subcommand(app);
+    const std::string command = sub != nullptr ? sub->get_name() : "";
+    std::cerr << "castel: error: " << (command.empty() ? "" : command + ": ") << e.what() << "; "
+              << castel::cli::help_step(command) << "\n";
     return 2;
   }
+  const CLI::App* sub = chosen_subcommand(app);
   try {
-    for (const auto& [sub, action] : actions)
-      if (sub->parsed()) return action();
+    for (const auto& [s, action] : actions)
+      if (s == sub) return action();
     return 2;
   } catch (const castel::Error& e) {
-    std::cerr << "castel: error: " << e.what() << "\n";
+    std::cerr << "castel: error: " << castel::cli::with_next_step(e.what(), sub->get_name(), file_argument(sub)) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "castel: error: out of memory\n";

@@ -60,11 +60,11 @@ Columns header_columns(const std::string& where, const std::vector<std::string>&
                    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
     const auto k = std::string("txyz").find(name);
     if (name.size() != 1 || k == std::string::npos)
-      throw Error(where + ": header column '" + header[j] + "' is not one of t, x, y, z");
-    if (slot[k] >= 0) throw Error(where + ": header names column '" + name + "' twice");
+      throw Error(where + ": header column '" + header[j] + "' is not one of t, x, y, z; rename it, or remove the column");
+    if (slot[k] >= 0) throw Error(where + ": header names column '" + name + "' twice; keep one of them");
     slot[k] = static_cast<int>(j);
   }
-  if (slot[1] < 0 || slot[2] < 0) throw Error(where + ": the header must name columns x and y");
+  if (slot[1] < 0 || slot[2] < 0) throw Error(where + ": the header must name columns x and y; add them (t, x, y[, z], in any order)");
   Columns c;
   c.t = slot[0];
   for (int k = 1; k <= 3; ++k)
@@ -105,7 +105,7 @@ std::variant<PointSet<2>, PointSet<3>> read_csv(const std::string& path, std::is
       const Parsed p = parse_double(fields[j], row[j]);
       if (p == Parsed::out_of_range)
         throw Error(where + ": value " + std::to_string(j + 1) + " '" + fields[j] +
-                    "' is out of the range of double");
+                    "' is out of the range of double; scale the points");
       numeric = numeric && p == Parsed::ok;
     }
     if (!numeric) {
@@ -116,7 +116,7 @@ std::variant<PointSet<2>, PointSet<3>> read_csv(const std::string& path, std::is
         columns_from = "the header";
         continue;
       }
-      throw Error(where + ": '" + line + "' is not a row of numbers");
+      throw Error(where + ": '" + line + "' is not a row of numbers; remove it (only the first line may be a header)");
     }
     if (columns == 0) {
       columns = row.size();
@@ -124,7 +124,7 @@ std::variant<PointSet<2>, PointSet<3>> read_csv(const std::string& path, std::is
     }
     if (row.size() != columns)
       throw Error(where + ": " + std::to_string(row.size()) + " values, but " + columns_from +
-                  " has " + std::to_string(columns));
+                  " has " + std::to_string(columns) + "; give every row as many values");
     for (std::size_t j = 0; j < row.size(); ++j)
       if (!std::isfinite(row[j]))
         throw Error(where + ": value " + std::to_string(j + 1) + " is " + fmt_number(row[j]));
@@ -133,12 +133,12 @@ std::variant<PointSet<2>, PointSet<3>> read_csv(const std::string& path, std::is
       const double before = rows.back()[static_cast<std::size_t>(names.t)];
       if (!(t > before))
         throw Error(where + ": t = " + fmt_number(t) + " must be greater than t = " + fmt_number(before) +
-                    " on line " + std::to_string(row_lines.back()) + " (parameters increase)");
+                    " on line " + std::to_string(row_lines.back()) + " (parameters increase); sort the rows by t, or remove the t column");
     }
     rows.push_back(std::move(row));
     row_lines.push_back(line_number);
   }
-  if (rows.empty()) throw Error(path + ": no points");
+  if (rows.empty()) throw Error(path + ": no points; give one x,y[,z] row per point");
   if (!have_header)
     for (int j = 0; j < static_cast<int>(columns); ++j) names.xyz.push_back(j);
   if (names.xyz.size() == 2) return from_rows<2>(rows, names);
@@ -154,11 +154,11 @@ PointSet<D> from_json(const std::string& path, const nlohmann::json& points, con
     const auto& p = points[i];
     const std::string where = path + ": points[" + std::to_string(i) + "]";
     if (!p.is_array() || p.size() != static_cast<std::size_t>(D))
-      throw Error(where + " must be an array of " + std::to_string(D) + " numbers like points[0]");
+      throw Error(where + " must be an array of " + std::to_string(D) + " numbers like points[0]; give every point as many coordinates");
     Vec<D> v;
     for (int j = 0; j < D; ++j) {
       const auto& x = p[static_cast<std::size_t>(j)];
-      if (!x.is_number()) throw Error(where + "[" + std::to_string(j) + "] must be a number");
+      if (!x.is_number()) throw Error(where + "[" + std::to_string(j) + "] must be a number; NaN and Infinity are not JSON");
       v[j] = x.get<double>();
     }
     set.points.push_back(v);
@@ -187,7 +187,7 @@ std::variant<PointSet<2>, PointSet<3>> read_json(const std::string& path, std::i
   const nlohmann::json* params = nullptr;
   if (root.is_object()) {
     const auto p = root.find("points");
-    if (p == root.end()) throw Error(path + ": the object has no \"points\"");
+    if (p == root.end()) throw Error(path + ": the object has no \"points\"; give {\"points\": [[x, y], ...]} (a curve document goes to castel eval, not fit)");
     points = &*p;
     const auto t = root.find("params");
     if (t != root.end()) params = &*t;
@@ -212,7 +212,7 @@ std::variant<PointSet<2>, PointSet<3>> read_points(const std::string& path) {
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
   if (ext == ".json") return read_json(path, in);
   if (ext == ".csv" || ext == ".txt") return read_csv(path, in);
-  throw Error(path + ": unknown points file type '" + ext + "': castel fit reads .csv, .txt or .json");
+  throw Error(path + ": unknown points file type '" + ext + "': castel fit reads .csv, .txt or .json; name the file with one of those extensions if it is one");
 }
 
 }  // namespace castel::cli

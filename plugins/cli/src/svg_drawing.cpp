@@ -42,7 +42,7 @@ View parse_view(const std::string& name) {
   if (name == "xz") return View::xz;
   if (name == "yz") return View::yz;
   if (name == "iso") return View::iso;
-  throw Error("--view: '" + name + "' is not a view: xy, xz, yz or iso");
+  throw Error("--view: '" + name + "' is not a view: give xy, xz, yz or iso");
 }
 
 const char* view_name(View view) {
@@ -68,7 +68,7 @@ PagePoint project(const Vec<3>& p, View view) {
 
 PagePoint project(const Vec<2>& p, View view) {
   if (view != View::xy)
-    throw Error(std::string("--view ") + view_name(view) + ": a planar document is drawn in its own plane (xy)");
+    throw Error(std::string("--view ") + view_name(view) + ": a planar document is drawn in its own plane (xy); leave --view out");
   return {p[0], p[1]};
 }
 
