@@ -5,10 +5,13 @@
 #define BOOST_TEST_MODULE html_report
 #include <sys/wait.h>
 
+#include <array>
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -213,6 +216,42 @@ BOOST_AUTO_TEST_CASE(svg_drawing_inline_labels_and_segments) {
   BOOST_TEST(inline_svg.find("&lt;a&amp;b&gt;</text>") != std::string::npos);
   BOOST_TEST(inline_svg.find("r=\"2\"") != std::string::npos, inline_svg);
   BOOST_TEST(unbalanced(inline_svg) == "");
+}
+
+// The iso view is OCCT's default axonometric one, V3d_XposYnegZpos: the eye at (1, -1, 1), z
+// up, x to the right and down, y to the right and up (away from the eye), each axis at 30
+// degrees from the horizontal; the screen's right and up vectors are orthonormal and their
+// cross product points at the eye, so the drawing is a rotation of the model, not a mirror.
+// +x and +y go right as in the front (xz) and side (yz) views, +z up as in both.
+BOOST_AUTO_TEST_CASE(iso_view_is_right_handed) {
+  const double s2 = std::sqrt(2.0), s6 = std::sqrt(6.0);
+  const PagePoint x = project(Vec<3>{{1, 0, 0}}, View::iso), y = project(Vec<3>{{0, 1, 0}}, View::iso),
+                  z = project(Vec<3>{{0, 0, 1}}, View::iso), o = project(Vec<3>{{0, 0, 0}}, View::iso);
+  const auto tol = boost::test_tools::tolerance(1e-15);
+  BOOST_TEST(o.x == 0.0);
+  BOOST_TEST(o.y == 0.0);
+  BOOST_TEST(x.x == 1 / s2, tol);   // right
+  BOOST_TEST(x.y == -1 / s6, tol);  // and down
+  BOOST_TEST(y.x == 1 / s2, tol);   // right
+  BOOST_TEST(y.y == 1 / s6, tol);   // and up
+  BOOST_TEST(z.x == 0.0);
+  BOOST_TEST(z.y == 2 / s6, tol);   // up
+  BOOST_TEST(std::atan2(-x.y, x.x) * 180 / std::numbers::pi == 30.0, tol);
+  // The screen's right (the page x of each axis) and up (the page y) as model vectors.
+  const std::array<double, 3> right{x.x, y.x, z.x}, up{x.y, y.y, z.y};
+  const std::array<double, 3> eye{right[1] * up[2] - right[2] * up[1], right[2] * up[0] - right[0] * up[2],
+                                  right[0] * up[1] - right[1] * up[0]};
+  BOOST_TEST(right[0] * up[0] + right[1] * up[1] + right[2] * up[2] == 0.0, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(right[0] * right[0] + right[1] * right[1] + right[2] * right[2] == 1.0, tol);
+  BOOST_TEST(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] == 1.0, tol);
+  const double s3 = std::sqrt(3.0);
+  BOOST_TEST(eye[0] == 1 / s3, tol);
+  BOOST_TEST(eye[1] == -1 / s3, tol);
+  BOOST_TEST(eye[2] == 1 / s3, tol);
+  // The same directions as the other views: +x right in the front view, +y right in the side view.
+  BOOST_TEST(project(Vec<3>{{1, 0, 0}}, View::xz).x > 0);
+  BOOST_TEST(project(Vec<3>{{0, 1, 0}}, View::yz).x > 0);
+  BOOST_TEST(project(Vec<3>{{0, 0, 1}}, View::xz).y > 0);
 }
 
 BOOST_AUTO_TEST_CASE(bad_curve_is_named) {

@@ -62,8 +62,9 @@ PagePoint project(const Vec<3>& p, View view) {
     case View::yz: return {p[1], p[2]};
     case View::iso: break;
   }
-  // Right (-1, 1, 0) / sqrt 2 and up (-1, -1, 2) / sqrt 6: their cross product is (1, 1, 1).
-  return {(p[1] - p[0]) / std::sqrt(2.0), (2 * p[2] - p[0] - p[1]) / std::sqrt(6.0)};
+  // Right (1, 1, 0) / sqrt 2 and up (-1, 1, 2) / sqrt 6: right x up = (1, -1, 1) / sqrt 3
+  // points at the eye, so the view is right-handed; x and y go right as in the front and side views.
+  return {(p[0] + p[1]) / std::sqrt(2.0), (2 * p[2] - p[0] + p[1]) / std::sqrt(6.0)};
 }
 
 PagePoint project(const Vec<2>& p, View view) {

@@ -15,8 +15,10 @@ namespace castel::cli {
 /// Text for XML and HTML: & < > " escaped.
 std::string xml_escaped(const std::string& text);
 
-/// xy, xz, yz: the model seen along -z, -y (x right, z up), -x (y right, z up); iso: from
-/// (1, 1, 1) towards the origin, z up.
+/// xy: the model seen from +z (x right, y up: the top); xz: from -y (x right, z up: the
+/// front); yz: from +x (y right, z up: the side); iso: from (1, -1, 1), the corner those three
+/// see, z up: x points right and down, y right and up, z up. That is OCCT's V3d_XposYnegZpos,
+/// its default axonometric view (V3d_TypeOfOrientation_Zup_AxoRight), a rotation (no mirror).
 enum class View { xy, xz, yz, iso };
 
 /// "xy", "xz", "yz" or "iso"; anything else is a castel::Error naming --view.
