@@ -1298,3 +1298,58 @@ BOOST_AUTO_TEST_CASE(analyze_batch_kills_a_hanging_reader) {
   BOOST_TEST(::kill(pid, 0) == -1);
   BOOST_TEST(errno == ESRCH);
 }
+
+namespace {
+
+// Without `castel verify` in this build: the tour's verify output lines left out (from the
+// "$ castel verify" line to the end of its block), so that the rest is still compared.
+std::vector<std::string> without_verify_output(const std::vector<std::string>& lines) {
+  std::vector<std::string> kept;
+  bool skipping = false;
+  for (const auto& l : lines) {
+    if (l.rfind("$ castel verify", 0) == 0) skipping = true;
+    if (l == "```") skipping = false;
+    if (!skipping) kept.push_back(l);
+  }
+  return kept;
+}
+
+}  // namespace
+
+#if CASTEL_TEST_WITH_OCCT
+// README's "A short tour" is the real output of its commands: scripts/readme_tour runs them
+// with this castel (in a scratch folder, so that no path of this machine shows) and prints the
+// block, which must be README's, line for line.
+BOOST_AUTO_TEST_CASE(readme_tour_is_the_real_output) {
+  const std::string command =
+      "CASTEL=" CASTEL_CLI " bash " CASTEL_SOURCE_DIR "/scripts/readme_tour --print 2>&1";
+  FILE* p = popen(command.c_str(), "r");
+  BOOST_REQUIRE(p != nullptr);
+  std::string printed;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) printed.append(buf, n);
+  const int status = pclose(p);
+  BOOST_TEST_REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0), printed);
+  std::ifstream in(CASTEL_SOURCE_DIR "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), {});
+  const std::string begin = "<!-- tour:begin -->\n", end = "<!-- tour:end -->\n";
+  const auto from = readme.find(begin), to = readme.find(end);
+  BOOST_TEST_REQUIRE((from != std::string::npos && to != std::string::npos && from < to));
+  auto expected = lines_of(readme.substr(from + begin.size(), to - from - begin.size()));
+  auto actual = lines_of(printed);
+  BOOST_TEST((std::find(expected.begin(), expected.end(), "$ castel verify data/samples/carbody.json") != expected.end()));
+#if !CASTEL_TEST_WITH_VERIFY
+  BOOST_TEST_MESSAGE("castel verify is not built (CASTEL_WITH_CGAL=OFF): the tour's verify output is not compared");
+  expected = without_verify_output(expected);
+  actual = without_verify_output(actual);
+#endif
+  // The first line that differs, then the counts: rerun bash scripts/readme_tour when the output changed.
+  for (std::size_t i = 0; i < std::min(expected.size(), actual.size()); ++i)
+    if (expected[i] != actual[i]) {
+      BOOST_TEST(actual[i] == expected[i], "README.md's tour, line " << i + 1 << " of its block");
+      break;
+    }
+  BOOST_TEST(actual.size() == expected.size());
+  BOOST_TEST((std::find(actual.begin(), actual.end(), "(exit 2)") == actual.end()));
+}
+#endif

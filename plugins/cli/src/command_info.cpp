@@ -71,9 +71,9 @@ const char* format_name(occt::FileFormat f) {
 std::string info(const occt::Model& m) {
   std::size_t closed = 0;
   for (const auto& w : m.wires) closed += w.closed;
-  std::string out = fmt::format("{}: {}, 3D, units {}, {} faces, {} edges: {} curves, {} skipped; {} wires ({} closed)\n",
+  std::string out = fmt::format("{}: {}, 3D, units {}, {} faces, {} edges: {} curves, {} skipped; {} wire{} ({} closed)\n",
                                 m.file, format_name(m.format), m.units, m.faces, m.edges, m.curves.size(),
-                                m.skipped.size(), m.wires.size(), closed);
+                                m.skipped.size(), m.wires.size(), m.wires.size() == 1 ? "" : "s", closed);
   struct Kind {
     std::size_t count = 0, rational = 0, periodic = 0, approximated = 0;
     int min_degree = 1 << 30, max_degree = 0;

@@ -58,6 +58,16 @@ int main(int argc, char** argv) {
     // CLI11's message, where it is (the subcommand) and where to read more.
     const CLI::App* sub = chosen_subcommand(app);
     const std::string command = sub != nullptr ? sub->get_name() : "";
+    // A word where the subcommand goes that names none: say so, and which there are.
+    if (sub == nullptr && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* s : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + s->get_name();
+      const std::string word = argv[1];
+      std::cerr << "castel: error: '" << word << "' is not a castel command"
+                << (word == "verify" ? " in this build (verify needs CASTEL_WITH_OCCT and CASTEL_WITH_CGAL)" : "")
+                << "; give one of " << names << ", or run `castel --help`\n";
+      return 2;
+    }
     std::cerr << "castel: error: " << (command.empty() ? "" : command + ": ") << e.what() << "; "
               << castel::cli::help_step(command) << "\n";
     return 2;
