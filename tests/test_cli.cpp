@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_CASE(extrapolation_is_an_error_or_flagged) {
 BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message) {
   const Run missing = cli("eval /nonexistent/file.json --n 3");
   BOOST_TEST(missing.code == 2);
-  BOOST_TEST(missing.err.find("/nonexistent/file.json: cannot open the file") != std::string::npos, missing.err);
+  BOOST_TEST(missing.err.find("/nonexistent/file.json: no such file; check the path") != std::string::npos, missing.err);
   const Run dir = cli(std::string("info ") + CASTEL_TEST_TMP + "/.json");
   BOOST_TEST(dir.code == 2);
   const std::string nan_doc = write_tmp("nan.json", R"({"castel": 1, "curves": [{"kind": "bezier", "poles": [[0, 0], [1, NaN]]}]})");
@@ -1183,8 +1183,10 @@ BOOST_AUTO_TEST_CASE(errors_say_what_to_do_next) {
       {"analyze " + sample + " --tol-units furlong", "analyze: --tol-units: furlong not in {file,",
        "; run `castel analyze --help`"},
       // Files.
-      {"eval " + missing + " --n 3", missing + ": cannot open the file",
+      {"eval " + missing + " --n 3", missing + ": no such file",
        "; check the path (a relative one starts from the current folder)"},
+      {"eval " CASTEL_SOURCE_DIR "/data --n 2", "/data: a directory",
+       "; give a file in it (only castel analyze takes directories)"},
       {"info " CASTEL_SOURCE_DIR "/README.md", "README.md: unknown file type '.md'",
        "; name the file with one of those extensions if it is one"},
       {"convert " + sample + " out.dxf", "out.dxf: convert writes curve documents",
@@ -1243,8 +1245,7 @@ BOOST_AUTO_TEST_CASE(errors_say_what_to_do_next) {
 // the input order; the error is on stderr too.
 BOOST_AUTO_TEST_CASE(analyze_json_gives_failed_files_an_entry) {
   const std::string missing = std::string(CASTEL_TEST_TMP) + "/missing_for_json.json";
-  const std::string why = "cannot open the file (missing, a directory, or unreadable); check the path (a relative one "
-                          "starts from the current folder)";
+  const std::string why = "no such file; check the path (a relative one starts from the current folder)";
   const Run j = cli("analyze --format json " + missing + " " + sample);
   BOOST_TEST(j.code == 2);
   const auto doc = nlohmann::json::parse(j.out);

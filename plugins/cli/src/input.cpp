@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -46,6 +47,10 @@ bool is_occt_file(const std::string& path) {
 }
 
 Document read_input(const std::string& path, const InputOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(path + ": no such file; check the path (a relative one starts from the current folder)");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(path + ": a directory; give a file in it (only castel analyze takes directories)");
   const std::string ext = lower_extension(path);
   if (ext == "json") return json::read_document_file(path);
   if (is_occt_file(path)) {
@@ -58,6 +63,9 @@ Document read_input(const std::string& path, const InputOptions& options) {
     no_occt(path);
 #endif
   }
+  if (ext.empty())
+    throw Error(path + ": a file name without an extension: castel reads .json curve documents and .stp .step .igs "
+                ".iges .brep files, by their extension; name the file with one of those if it is one");
   throw Error(path + ": unknown file type '." + ext +
               "': castel reads .json curve documents and .stp .step .igs .iges .brep files; name the file with "
               "one of those extensions if it is one");
