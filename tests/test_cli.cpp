@@ -469,7 +469,7 @@ BOOST_AUTO_TEST_CASE(verify_passes_and_catches_a_perturbed_kernel) {
   const Run docs = cli("verify " + sample + " " CASTEL_SOURCE_DIR "/data/samples/families.json");
   BOOST_TEST(docs.code == 0, docs.out + docs.err);
   BOOST_TEST(docs.out.find("castel verify: 18 curves (2 Lagrange curves skipped)") == 0u, docs.out);
-  BOOST_TEST(cli("verify").err == "castel: error: verify needs FILE... or --random N\n");
+  BOOST_TEST(cli("verify").err == "castel: error: verify needs FILE... or --random N; e.g. castel verify --random 100 --seed 1\n");
 }
 
 BOOST_AUTO_TEST_CASE(verify_on_real_files, *boost::unit_test::precondition(castel::test::have_real_files())) {
@@ -1302,6 +1302,7 @@ BOOST_AUTO_TEST_CASE(analyze_batch_kills_a_hanging_reader) {
 
 namespace {
 
+#if !CASTEL_TEST_WITH_VERIFY
 // Without `castel verify` in this build: the tour's verify output lines left out (from the
 // "$ castel verify" line to the end of its block), so that the rest is still compared.
 std::vector<std::string> without_verify_output(const std::vector<std::string>& lines) {
@@ -1314,6 +1315,7 @@ std::vector<std::string> without_verify_output(const std::vector<std::string>& l
   }
   return kept;
 }
+#endif
 
 }  // namespace
 
