@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -33,7 +34,8 @@ std::string lower_extension(const std::string& path) {
 #if !CASTEL_CLI_WITH_OCCT
 [[noreturn]] void no_occt(const std::string& path) {
   throw Error(path + ": ." + lower_extension(path) +
-              " files need the OCCT adapter, which this build of castel does not have (CASTEL_WITH_OCCT=OFF)");
+              " files need the OCCT adapter, which this build of castel does not have (CASTEL_WITH_OCCT=OFF); build castel with "
+              "-DCASTEL_WITH_OCCT=ON, or convert the file to .json with a castel that has it");
 }
 #endif
 
@@ -45,6 +47,10 @@ bool is_occt_file(const std::string& path) {
 }
 
 Document read_input(const std::string& path, const InputOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(path + ": no such file; check the path (a relative one starts from the current folder)");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(path + ": a directory; give a file in it (only castel analyze takes directories)");
   const std::string ext = lower_extension(path);
   if (ext == "json") return json::read_document_file(path);
   if (is_occt_file(path)) {
@@ -57,8 +63,12 @@ Document read_input(const std::string& path, const InputOptions& options) {
     no_occt(path);
 #endif
   }
+  if (ext.empty())
+    throw Error(path + ": a file name without an extension: castel reads .json curve documents and .stp .step .igs "
+                ".iges .brep files, by their extension; name the file with one of those if it is one");
   throw Error(path + ": unknown file type '." + ext +
-              "': castel reads .json curve documents and .stp .step .igs .iges .brep files");
+              "': castel reads .json curve documents and .stp .step .igs .iges .brep files; name the file with "
+              "one of those extensions if it is one");
 }
 
 void require_document_output(const std::string& path, const std::string& command, bool files_too) {
@@ -70,7 +80,8 @@ void require_document_output(const std::string& path, const std::string& command
     return;
   }
   throw Error(path + ": " + command + " writes curve documents (.json" +
-              (files_too ? ", .stp .step .igs .iges .brep)" : ")"));
+              (files_too ? ", .stp .step .igs .iges .brep)" : ")") +
+              "; name the output with one of those extensions, or '-' for standard output");
 }
 
 void write_document_output(const std::string& path, const Document& doc) {
