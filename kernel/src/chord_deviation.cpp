@@ -43,37 +43,45 @@ double max_ratio(double a0, double a1, double a2, double b0, double b1, double b
   return best;
 }
 
-// An upper bound on max over [0, 1] of c(u) / w(u), c and w given by their Bernstein
-// coefficients of one degree below 32, w > 0: on each quarter of [0, 1] (de Casteljau twice)
-// c is at most its largest coefficient and w at least its smallest (the convex hull
-// property). Infinity where a quarter's w coefficients are not all positive.
-// The largest coefficient of each quarter of the Bernstein polynomial q (m <= 32 coefficients),
-// or the smallest where `lowest`: de Casteljau at 1/2, then at 1/2 of each half.
+// Splits the Bernstein coefficients p[0..m) at 1/2 (de Casteljau): p becomes the right half,
+// `left` the left half.
+void halve(double* p, double* left, std::size_t m) {
+  left[0] = p[0];
+  for (std::size_t r = 1; r < m; ++r) {
+    for (std::size_t i = 0; i + r < m; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
+    left[r] = p[0];
+  }
+}
+
+// The largest (or, `lowest`, the smallest) coefficient of each quarter of the Bernstein
+// polynomial q[0..m), m <= 32.
 std::array<double, 4> quarter_extremes(const double* q, std::size_t m, bool lowest) {
-  std::array<double, 32> a, b;  // the triangle in place, then each half's
+  std::array<double, 4 * 32> quarter;  // [0, 1/4), [1/4, 1/2), [1/2, 3/4), [3/4, 1], m each
+  double* const q0 = quarter.data();
+  double* const q1 = q0 + m;
+  double* const q2 = q1 + m;
+  double* const q3 = q2 + m;
+  std::copy(q, q + m, q3);
+  halve(q3, q1, m);  // q1: [0, 1/2], q3: [1/2, 1]
+  halve(q1, q0, m);
+  halve(q3, q2, m);
   std::array<double, 4> out;
-  const auto pick = [lowest](double x, double y) { return lowest ? std::min(x, y) : std::max(x, y); };
-  // Splits p (m coefficients) at 1/2 in place: p becomes the right half, `left` the left.
-  const auto split = [m](double* p, double* left) {
-    left[0] = p[0];
-    for (std::size_t r = 1; r < m; ++r) {
-      for (std::size_t i = 0; i + r < m; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
-      left[r] = p[0];
-    }
-  };
-  std::copy(q, q + m, a.data());
-  split(a.data(), b.data());  // a: [1/2, 1], b: [0, 1/2]
-  for (std::size_t half = 0; half < 2; ++half) {
-    double* p = half == 0 ? b.data() : a.data();
-    std::array<double, 32> left;
-    split(p, left.data());
-    double e_left = left[0], e_right = p[0];
-    for (std::size_t i = 1; i < m; ++i) e_left = pick(e_left, left[i]), e_right = pick(e_right, p[i]);
-    out[2 * half] = e_left, out[2 * half + 1] = e_right;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double* p = q0 + k * m;
+    double e = p[0];
+    if (lowest)
+      for (std::size_t i = 1; i < m; ++i) e = std::min(e, p[i]);
+    else
+      for (std::size_t i = 1; i < m; ++i) e = std::max(e, p[i]);
+    out[k] = e;
   }
   return out;
 }
 
+// An upper bound on max over [0, 1] of c(u) / w(u), c and w given by their Bernstein
+// coefficients of one degree below 32, w > 0: on each quarter of [0, 1] (de Casteljau twice)
+// c is at most its largest coefficient and w at least its smallest (the convex hull
+// property). Infinity where a quarter's w coefficients are not all positive.
 double max_ratio_by_quarters(std::span<const double> c, std::span<const double> w) {
   const std::size_t m = c.size();
   const std::array<double, 4> c_max = quarter_extremes(c.data(), m, false);
@@ -132,11 +140,11 @@ namespace {
 template <int D>
 double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double tighten_above) {
   const std::size_t n = h.size() - 1;
-  // Scratch on the stack up to degree 31 (a tessellation asks for many thousands of bounds),
-  // kept between calls above that.
+  // Scratch kept between calls (a tessellation asks for many thousands of bounds): fixed up
+  // to degree 31, so that it needs neither an allocation nor zeroing.
   constexpr std::size_t small = 32;
-  std::array<Vec<D>, small> across_small;
-  std::array<double, small> w_small;
+  thread_local std::array<Vec<D>, small> across_small;
+  thread_local std::array<double, small> w_small;
   thread_local std::vector<Vec<D>> across_large;
   thread_local std::vector<double> w_large;
   Vec<D>* across = across_small.data();

@@ -202,6 +202,14 @@ std::vector<double> cusps(const std::vector<Piece<D>>& pieces) {
 }
 
 template <int D>
+double distance_to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
+  const Vec<D> ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + s * ab);
+}
+
+template <int D>
 struct Tessellator {
   const BSpline<D>& curve;
   const TessellationOptions& options;
@@ -344,10 +352,10 @@ struct Tessellator {
     };
     // The whole run as one chord first: a bound need not grow with the chord (a fold along a
     // long chord's line deviates from it less than from a short one), and a greedy search
-    // from a large curvature at the start would not find that one chord.
-    {
+    // from a large curvature at the start would not find that one chord. Its middle point
+    // farther than tol from the chord rules it out at once.
+    if (const Vec<D> B = point(tb); distance_to_segment(vertex(0.5 * (ta + tb)), out.points.back(), B) <= tol) {
       cut(f, tb, trial);
-      const Vec<D> B = point(tb);
       if (const double e = certify(f, trial, B); e <= tol) return append(tb, B, e);
     }
     // The last full step over its prediction: neighbouring chords see about the same error of
