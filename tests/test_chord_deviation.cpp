@@ -61,6 +61,20 @@ BOOST_AUTO_TEST_CASE(exact_for_a_parabola_and_a_circular_arc) {
   BOOST_TEST(chord_deviation_bound(a, 0.3, 0.7, p0, p1) == 3 * (1 - std::cos(half)), boost::test_tools::tolerance(2e-12));
 }
 
+BOOST_AUTO_TEST_CASE(exact_for_a_planar_cubic_with_an_inflection) {
+  // y = 3u(1 - u)(1 - 2u) over the chord (0,0) (3,0), x = 3u: an S whose two bulges are
+  // 1 / (2 sqrt 3) at u = (3 -+ sqrt 3) / 6. The hull says 1 and the u(1 - u) G split 3/4;
+  // the planar cubic term has the S exactly, in 2D and lifted into a tilted plane in 3D.
+  const Bezier<2> s({Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, -1}}, Vec2{{3, 0}}});
+  const double bulge = 1 / (2 * std::sqrt(3.0));
+  BOOST_TEST(true_deviation(s, 0, 1, Vec2{{0, 0}}, Vec2{{3, 0}}) == bulge, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(chord_deviation_bound(s, 0, 1, Vec2{{0, 0}}, Vec2{{3, 0}}) == bulge, boost::test_tools::tolerance(2e-12));
+  const auto lift = [](const Vec2& p) { return Vec3{{p[0], 0.6 * p[1], 0.8 * p[1] + 5}}; };
+  const Bezier<3> s3({lift(s.poles()[0]), lift(s.poles()[1]), lift(s.poles()[2]), lift(s.poles()[3])});
+  BOOST_TEST(chord_deviation_bound(s3, 0, 1, lift(Vec2{{0, 0}}), lift(Vec2{{3, 0}})) == bulge,
+             boost::test_tools::tolerance(2e-12));
+}
+
 BOOST_AUTO_TEST_CASE(beyond_the_chord_and_a_chord_of_no_length) {
   // On the line y = 0 but overshooting the chord (0,0) (1,0) to x = 1.8 (at u = 0.6): the
   // bound holds the overshoot, as the hull says: at least 0.8, at most max s_i - 1 = 2.

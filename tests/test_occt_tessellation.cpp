@@ -448,18 +448,18 @@ void check_castel(double rel_tol, double median_max, double p90_max) {
 // The real files: castel on the 7784 B-spline edges, N/N* over the edges with N* >= 4 (4136
 // at 1e-3, 5206 at 1e-4), N* by optimal_segment_count:
 //   1e-3: 0 over tol (worst 0.999998 tol), 0 over their bound, 0 C0 knots skipped, 0 threw;
-//         N/N* median 1.0388, p90 1.15003. The p90 target, 1.15, is missed by 3e-5,
-//         and no placement could do better: on all but 3 edges the count equals that of the
-//         greedy placement by the densely sampled true deviation (the fewest chords with the
-//         forced vertices kept; measured with a probe, too slow for a test), and the p90
-//         edge (asmo_car.igs edge 210, N 8, N* 6.956) needs its 8 by the truth too. Without interior
-//         forced vertices the p90 is 1.138, and ceil(N*)/N* alone has p90 1.136 there.
-//   1e-4: the same zeros; median 1.0170, p90 1.0709.
+//         N/N* median 1.0386, p90 1.14994: the 1.15 with no room, and no placement
+//         could do much better: on all but 3 edges the count equals that of the greedy
+//         placement by the densely sampled true deviation (the fewest chords with the forced
+//         vertices kept; measured with a probe, too slow for a test), and the edge above the
+//         p90 (asmo_car.igs edge 210, N 8, N* 6.956) needs its 8 by the truth too. Without
+//         interior forced vertices the p90 is 1.138, and ceil(N*)/N* alone has p90 1.136 there.
+//   1e-4: the same zeros; median 1.0169, p90 1.0709.
 // (Measured with greedy steps accepted within 1% of the tolerance, 0.05% where a run's last
 // chord is short, and parts halved where the hull terms are loose; with a 3% window and no
-// halving: 1.0567 / 1.1602 and 1.0278 / 1.0871.) The p90 asserted at 1e-3 is the measured one.
+// halving: 1.0567 / 1.1602 and 1.0278 / 1.0871.)
 BOOST_AUTO_TEST_CASE(castel_on_the_real_edges_at_1e_3, *boost::unit_test::precondition(castel::test::have_real_files())) {
-  check_castel(1e-3, 1.06, 1.1501);  // the p90 is 1.15: missed by 3e-5 (above)
+  check_castel(1e-3, 1.06, 1.15);
 }
 
 BOOST_AUTO_TEST_CASE(castel_on_the_real_edges_at_1e_4, *boost::unit_test::precondition(castel::test::have_real_files())) {

@@ -97,6 +97,36 @@ double max_ratio_by_quarters(std::span<const double> c, std::span<const double> 
   return best;
 }
 
+// A polynomial cubic piece (weights all w): N less its chord-end interpolant is exactly
+// 3u(1-u)((1-u) r1 + u r2). With e along the longer r and r_j = s_j e + rest_j,
+// |W(u)| <= (ends + |S(u)| + max |rest_j|) / w, S(u) = 3u(1-u)((1-u) s1 + u s2), whose
+// largest |S| is at a root of S' = 3 (s1 + (2 s2 - 4 s1) u + 3 (s1 - s2) u^2): exact for a
+// planar piece (the rest is rounding). Lowers `bound` to it; true where the piece is planar
+// to 1e-3 of r, so that no other term could do better.
+template <int D>
+bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double w, double& bound) {
+  const double n1 = norm(r1), n2 = norm(r2), longer = std::max(n1, n2);
+  if (!(longer > 0)) return false;
+  const Vec<D> e = (n1 >= n2 ? r1 : r2) / longer;
+  const double s1 = dot(r1, e), s2 = dot(r2, e);
+  const double rest = std::max(norm(r1 - s1 * e), norm(r2 - s2 * e));
+  const auto S = [&](double u) { return std::abs(3 * u * (1 - u) * ((1 - u) * s1 + u * s2)); };
+  double top = 0;
+  const auto consider = [&](double u) {
+    if (u > 0 && u < 1) top = std::max(top, S(u));
+  };
+  const double a = s1, b = 2 * s2 - 4 * s1, c = 3 * (s1 - s2);
+  if (std::abs(c) <= 1e-14 * (std::abs(a) + std::abs(b))) {
+    if (b != 0) consider(-a / b);
+  } else if (const double disc = b * b - 4 * a * c; disc >= 0) {
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    consider(q / c);
+    if (q != 0) consider(a / q);
+  }
+  bound = std::min(bound, (ends + top + rest) / w * (1 + 1e-12));
+  return rest <= 1e-3 * longer;
+}
+
 // min over [0, 1] of b0 + b1 u + b2 u^2.
 double min_quadratic(double b0, double b1, double b2) {
   double m = std::min(b0, b0 + b1 + b2);
@@ -190,11 +220,13 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     const double alpha = norm(n0), beta = norm(nn);
     // bern: the Bernstein coefficients of the triangle inequality's bound on |N(u)|.
     std::array<double, small> bern;
+    std::array<Vec<D>, 2> r_cubic;
     double g2_max = 0, h_min = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j + 2 <= n; ++j) {
       const double f = static_cast<double>(j + 1) / dn;
       const double lift = dn * (dn - 1) / (static_cast<double>(j + 1) * static_cast<double>(n - 1 - j));
       const Vec<D> r = w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn);
+      if (n == 3) r_cubic[j] = r;
       const double r2 = dot(r, r);
       g2_max = std::max(g2_max, r2 * lift * lift);
       h_min = std::min(h_min, (w[j + 1] - ((1 - f) * w[0] + f * w[n])) * lift);
@@ -205,7 +237,9 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     const double b0 = w[0], b1 = w[n] - w[0] + h_min, b2 = -h_min;
     if (min_quadratic(b0, b1, b2) > 0)
       bound = std::min(bound, max_ratio(alpha, beta - alpha + g_max, -g_max, b0, b1, b2) * (1 + 1e-12));
-    if (n >= 3 && n < small && std::sqrt(bound * bound + beyond * beyond) + rounding > tighten_above) {
+    const bool planar_cubic = n == 3 && w[0] == w[1] && w[1] == w[2] && w[2] == w[3] &&
+                              planar_cubic_bound<D>(r_cubic[0], r_cubic[1], std::max(alpha, beta), w[0], bound);
+    if (!planar_cubic && n >= 3 && n < small && std::sqrt(bound * bound + beyond * beyond) + rounding > tighten_above) {
       bern[0] = alpha, bern[n] = beta;
       bound = std::min(bound, max_ratio_by_quarters(std::span<const double>(bern.data(), n + 1),
                                                     std::span<const double>(w, n + 1)) * (1 + 1e-12));

@@ -183,10 +183,26 @@ void find_zeros(std::vector<Vec<D>> q, double a, double b, double size, int dept
   find_zeros<D>(std::move(right), m, b, size, depth + 1, zeros);
 }
 
+// A polynomial piece whose hodograph's control points P_{i+1} - P_i have a box that misses
+// the origin has no cusp (find_zeros' first test, before any allocation).
+template <int D>
+bool polynomial_hodograph_misses_origin(std::span<const Vec<D + 1>> h) {
+  const auto w = static_cast<std::size_t>(D);
+  for (const auto& q : h)
+    if (q[w] != h[0][w]) return false;
+  for (std::size_t k = 0; k < w; ++k) {
+    double lo = h[1][k] - h[0][k], hi = lo;
+    for (std::size_t i = 1; i + 1 < h.size(); ++i) lo = std::min(lo, h[i + 1][k] - h[i][k]), hi = std::max(hi, h[i + 1][k] - h[i][k]);
+    if (lo > 0 || hi < 0) return true;
+  }
+  return false;
+}
+
 template <int D>
 std::vector<double> cusps(const std::vector<Piece<D>>& pieces) {
   std::vector<double> out;
   for (const auto& p : pieces) {
+    if (polynomial_hodograph_misses_origin<D>(p.h)) continue;  // most pieces, without allocating
     auto q = hodograph_numerator<D>(p.h);
     double size = 0;
     for (const auto& v : q) size = std::max(size, norm(v));

@@ -11,10 +11,14 @@
 // ((1 - u) |N_0| + u |N_n| + u (1 - u) max |G_j|) / ((1 - u) w_0 + u w_n + u (1 - u) min H_j),
 // H the same split of the weights; the maximum of that ratio of quadratics is found in
 // closed form. The bound is exact for a parabola's and a circular arc's sagitta and tends
-// to the true deviation as the range shrinks; the convex-hull bounds (max |W_i| across, the
-// farthest pole from the segment overall) are kept where they are smaller or the
-// denominator is not positive. Rounding: the bound adds 8 (n + 2) eps
-// times the largest coordinate, which covers the subdivision and the arithmetic here.
+// to the true deviation as the range shrinks. Two more terms can only lower it: the triangle
+// inequality on N's coefficients less the interpolant's, over each quarter of [0, 1] (de
+// Casteljau), and for a polynomial cubic the planar split of those coefficients along one
+// direction, whose maximum is a quadratic's root (exact for a planar cubic, inflections
+// included). The convex-hull bounds (max |W_i| across, the farthest pole from the segment
+// overall) are kept where they are smaller or the denominator is not positive. Rounding: the
+// bound adds 8 (n + 2) eps times the largest coordinate, which covers the subdivision and
+// the arithmetic here.
 #pragma once
 
 #include <span>
