@@ -127,6 +127,30 @@ bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double 
   return rest <= 1e-3 * longer;
 }
 
+// The split of degree n's interior coefficient j + 1 (chord_deviation.hpp): its place
+// f = (j + 1) / n on the chord-end interpolant, and the factor C(n, j + 1) / C(n - 2, j)
+// from u (1 - u) G's coefficient to G's; tabled below degree 32.
+constexpr double split_lift(std::size_t n, std::size_t j) {
+  const double dn = static_cast<double>(n);
+  return dn * (dn - 1) / (static_cast<double>(j + 1) * static_cast<double>(n - 1 - j));
+}
+
+struct SplitTable {
+  std::array<std::array<double, 32>, 32> f{}, lift{};
+};
+
+constexpr SplitTable make_split_table() {
+  SplitTable t;
+  for (std::size_t n = 2; n < 32; ++n)
+    for (std::size_t j = 0; j + 2 <= n; ++j) {
+      t.f[n][j] = static_cast<double>(j + 1) / static_cast<double>(n);
+      t.lift[n][j] = split_lift(n, j);
+    }
+  return t;
+}
+
+constexpr SplitTable split_table = make_split_table();
+
 // min over [0, 1] of b0 + b1 u + b2 u^2.
 double min_quadratic(double b0, double b1, double b2) {
   double m = std::min(b0, b0 + b1 + b2);
@@ -223,8 +247,8 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     std::array<Vec<D>, 2> r_cubic;
     double g2_max = 0, h_min = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j + 2 <= n; ++j) {
-      const double f = static_cast<double>(j + 1) / dn;
-      const double lift = dn * (dn - 1) / (static_cast<double>(j + 1) * static_cast<double>(n - 1 - j));
+      const double f = n < small ? split_table.f[n][j] : static_cast<double>(j + 1) / dn;
+      const double lift = n < small ? split_table.lift[n][j] : split_lift(n, j);
       const Vec<D> r = w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn);
       if (n == 3) r_cubic[j] = r;
       const double r2 = dot(r, r);

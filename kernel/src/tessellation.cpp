@@ -245,8 +245,8 @@ struct Tessellator {
     return curve.evaluate(t, Extrapolation::error, t >= curve.domain().last ? Side::left : Side::right);
   }
 
-  // The curve at t by de Casteljau on its piece: the vertices between forced ones, as
-  // accurate as the pieces and a fraction of the kernel's compensated evaluation.
+  // The curve at t by de Casteljau on its piece (as accurate as the pieces, a fraction of the
+  // kernel's compensated evaluation): the vertices that no trial ended at.
   Vec<D> vertex(double t) const {
     const Piece<D>& p = pieces[piece_index(t)];
     thread_local std::vector<Vec<D + 1>> q;
@@ -428,13 +428,13 @@ struct Tessellator {
           if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
         }
       }
-      // The chord moved to the kernel's point at its end (the trials used the parts' own ends,
-      // equal to rounding): a point's distance to [A, B] changes by at most |B - B'| when B
-      // moves to B'. Where that tips it over, it is certified again, and if it still fails,
-      // halved towards a until a chord holds (below the rounding floor, which tessellate
-      // refuses, none would).
+      // The vertex is the accepted trial's end (its part's last pole, de Casteljau), but at the
+      // run's end the kernel's point, which may differ by rounding: a point's distance to
+      // [A, B] changes by at most |B - B'| when B moves to B'. Where that tips it over, it is
+      // certified again, and if it still fails, halved towards a until a chord holds (below
+      // the rounding floor, which tessellate refuses, none would).
       if (lo > a) {
-        B_lo = lo == tb ? point(tb) : vertex(lo);
+        B_lo = lo == tb ? point(tb) : B_trial;
         e_lo += distance(B_lo, B_trial);
         if (e_lo > tol) {
           cut(f, lo, trial);
