@@ -23,15 +23,7 @@ std::string error_message(F&& f) {
   return "no castel::Error";
 }
 
-/// The distance from p to the segment [a, b] (to a when the segment is a point): how far a
-/// curve point is from a chord, the chord and not its line.
-template <int D>
-double distance_to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
-  const Vec<D> v = b - a;
-  const double vv = dot(v, v);
-  const double s = vv > 0 ? std::clamp(dot(p - a, v) / vv, 0.0, 1.0) : 0.0;
-  return distance(p, a + s * v);
-}
+using castel::distance_to_segment;  // vec.hpp
 
 /// A random Bézier curve whose poles lie in a box of random size 10^[-2, 3] around a random
 /// centre up to twice that size away, so that the control polygon's size is not always the

@@ -274,13 +274,10 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
 
 // The distance from the point of homogeneous h to the segment [A, B].
 template <int D>
-double distance_to_segment(const Vec<D + 1>& h, const Vec<D>& A, const Vec<D>& B) {
+double homogeneous_distance_to_segment(const Vec<D + 1>& h, const Vec<D>& A, const Vec<D>& B) {
   Vec<D> p;
   for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = h[k] / h[static_cast<std::size_t>(D)];
-  const Vec<D> chord = B - A;
-  const double l2 = dot(chord, chord);
-  const double s = l2 > 0 ? std::clamp(dot(p - A, chord) / l2, 0.0, 1.0) : 0.0;
-  return distance(p, A + s * chord);
+  return castel::distance_to_segment(p, A, B);
 }
 
 // The halving of the refined bound, depth first, in `scratch` (two halves per level, no
@@ -293,7 +290,7 @@ double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, d
   const std::size_t n = h.size() - 1;
   const std::span<Vec<D + 1>> left = scratch.first(n + 1), right = scratch.subspan(n + 1, n + 1);
   detail::de_casteljau_split_into<Vec<D + 1>>(h, 0.5, left, right);
-  if (distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
+  if (homogeneous_distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
   double halves = 0;
   for (const std::span<Vec<D + 1>> half : {left, right}) {
     double e = bound_of<D>(std::span<const Vec<D + 1>>(half), A, B, 0.9 * refine_above);

@@ -218,14 +218,6 @@ std::vector<double> cusps(const std::vector<Piece<D>>& pieces) {
 }
 
 template <int D>
-double distance_to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
-  const Vec<D> ab = b - a;
-  const double l2 = dot(ab, ab);
-  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-  return distance(p, a + s * ab);
-}
-
-template <int D>
 struct Tessellator {
   const BSpline<D>& curve;
   const TessellationOptions& options;

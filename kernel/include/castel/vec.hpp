@@ -2,6 +2,7 @@
 // curve code needs and nothing more.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -99,6 +100,16 @@ constexpr Vec<D> lerp(const Vec<D>& a, const Vec<D>& b, double t) {
   Vec<D> r;
   for (int i = 0; i < D; ++i) r[i] = s * a[i] + t * b[i];
   return r;
+}
+
+/// The distance from p to the segment [a, b] (to a when the segment is a point): how far a
+/// curve point is from a chord, the chord and not its line.
+template <int D>
+double distance_to_segment(const Vec<D>& p, const Vec<D>& a, const Vec<D>& b) {
+  const Vec<D> v = b - a;
+  const double vv = dot(v, v);
+  const double s = vv > 0 ? std::clamp(dot(p - a, v) / vv, 0.0, 1.0) : 0.0;
+  return distance(p, a + s * v);
 }
 
 }  // namespace castel
