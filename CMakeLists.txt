@@ -17,6 +17,17 @@ option(CASTEL_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
 option(CASTEL_WITH_CGAL "Build the CGAL exact-reference adapter" ON)
 option(CASTEL_WITH_OCCT "Build the OpenCASCADE adapter" ON)
 option(CASTEL_BUILD_BENCH "Build the benchmarks (needs the OCCT adapter)" ON)
+# The DRAW plugin (plugins/draw): on by default where OCCT's Test Harness is installed
+# (Debian's occt-draw names DRAWEXE occt-draw-7.6; libocct-draw-dev has the headers).
+find_program(CASTEL_DRAWEXE NAMES DRAWEXE occt-draw-7.6 occt-draw DOC "OCCT's DRAW Test Harness")
+find_path(CASTEL_DRAW_INCLUDE_DIR Draw_PluginMacro.hxx PATH_SUFFIXES opencascade)
+if(CASTEL_WITH_OCCT AND CASTEL_DRAWEXE AND CASTEL_DRAW_INCLUDE_DIR)
+  set(_castel_draw_default ON)
+else()
+  set(_castel_draw_default OFF)
+endif()
+option(CASTEL_BUILD_DRAW "Build the OCCT DRAW plugin (needs the OCCT adapter, DRAWEXE and the Draw headers)"
+       ${_castel_draw_default})
 
 # Warnings for project code only; third-party headers come in as SYSTEM.
 add_library(castel_warnings INTERFACE)
@@ -36,6 +47,9 @@ if(CASTEL_WITH_OCCT)
 endif()
 if(CASTEL_BUILD_CLI)
   add_subdirectory(plugins/cli)
+endif()
+if(CASTEL_BUILD_DRAW)
+  add_subdirectory(plugins/draw)
 endif()
 if(CASTEL_BUILD_BENCH AND CASTEL_WITH_OCCT)
   add_subdirectory(bench)
