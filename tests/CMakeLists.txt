@@ -41,6 +41,9 @@ foreach(src ${CASTEL_TEST_SOURCES})
   if((name STREQUAL "test_cli" OR name STREQUAL "test_html_report") AND NOT TARGET castel)
     continue()  # CASTEL_BUILD_CLI is off
   endif()
+  if(name STREQUAL "test_draw" AND NOT TARGET castel_draw)
+    continue()  # CASTEL_BUILD_DRAW is off
+  endif()
   add_executable(${name} ${src})
   if(name MATCHES "^test_cgal_")
     target_link_libraries(${name} PRIVATE castel::cgal)
@@ -77,6 +80,19 @@ if(TARGET test_html_report)
                  ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp)
   target_include_directories(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
   target_link_libraries(test_html_report PRIVATE fmt::fmt)
+endif()
+
+# The DRAW plugin's test runs DRAWEXE in batch mode through the build's castel-draw launcher
+# and measures the same files with the library (and the CLI's document_continuity.cpp).
+if(TARGET test_draw)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/draw_tmp)
+  target_sources(test_draw PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp)
+  target_include_directories(test_draw PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
+  target_link_libraries(test_draw PRIVATE castel::occt)
+  target_compile_definitions(test_draw PRIVATE CASTEL_DRAW_LAUNCHER="$<TARGET_FILE_DIR:castel_draw>/castel-draw"
+                             CASTEL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/draw_tmp"
+                             CASTEL_TEST_DRAW_WITH_CGAL=$<BOOL:$<TARGET_EXISTS:castel_cgal>>)
+  add_dependencies(test_draw castel_draw)
 endif()
 
 # The command-line tests run the castel binary itself.
