@@ -97,7 +97,7 @@ TopoDS_Shape read_step(const std::string& path) {
 
 BOOST_AUTO_TEST_CASE(pload_finds_the_plugin_and_its_help) {
   // The plugin's own resource file (CSF_castelDefaults) and OCCT's DrawPlugin with CASTEL added.
-  for (const std::string load : {"pload -castel", "pload -castel CASTEL", "pload ALL CASTEL"}) {
+  for (const std::string load : {"pload -castel", "pload -castel CASTEL", "pload ALL CASTEL", "pload castel"}) {
     const Run r = draw("load", load + "\nputs [lsort [info commands castel_*]]\nputs [help castel_tessellate]");
     BOOST_TEST(r.code == 0);
     BOOST_TEST(has(r.out, "castel_analyze castel_convert castel_tessellate castel_verify"), load);

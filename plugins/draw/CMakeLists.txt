@@ -36,7 +36,8 @@ find_file(CASTEL_OCCT_DRAW_PLUGIN DrawPlugin PATHS /usr/share/opencascade/resour
 if(CASTEL_OCCT_DRAW_PLUGIN)
   file(READ ${CASTEL_OCCT_DRAW_PLUGIN} _occt_plugins)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/DrawPlugin
-       "${_occt_plugins}\n! castel (plugins/draw): pload CASTEL\nCASTEL             : castel_draw\n")
+       "${_occt_plugins}\n! castel (plugins/draw): pload CASTEL, or pload castel\n"
+       "CASTEL             : castel_draw\ncastel             : castel_draw\n")
 endif()
 set(CASTEL_DRAW_RESOURCES ${CMAKE_CURRENT_BINARY_DIR})
 set(CASTEL_DRAW_LIBRARY_DIR ${CMAKE_CURRENT_BINARY_DIR})

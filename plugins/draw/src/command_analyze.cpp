@@ -54,7 +54,7 @@ int analyze(Draw_Interpretor& di, Standard_Integer argc, const char** argv) {
     for (const auto& note : d.notes) text += "  note: " + note + "\n";
     text += continuity_table(argv[1], a, tol, d.document.units, worst);
     text += worst_place_line(a);
-    di << text.c_str();
+    print(di, text);
     return 0;
   });
 }

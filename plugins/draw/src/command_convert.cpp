@@ -88,7 +88,7 @@ int convert(Draw_Interpretor& di, Standard_Integer argc, const char** argv) {
     text += fmt::format("  max distance to {} at {} samples: {:.6g} ({})\n", argv[2], samples,
                         max_distance(original, result, same_parameter),
                         same_parameter ? "same parameters" : "to the nearest point");
-    di << text.c_str();
+    print(di, text);
     return 0;
   });
 }

@@ -71,7 +71,7 @@ int tessellate_command(Draw_Interpretor& di, Standard_Integer argc, const char**
     if (!c.exact)
       text += fmt::format("  note: {} is approximated by a B-spline within {:.3g}; the deviation is to that B-spline\n",
                           c.source, c.error);
-    di << text.c_str();
+    print(di, text);
     return 0;
   });
 }

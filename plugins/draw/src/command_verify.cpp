@@ -160,12 +160,12 @@ int verify(Draw_Interpretor& di, Standard_Integer argc, const char** argv) {
       peer.emplace(c);
     } catch (const Error& e) {
       text += fmt::format("  OCCT cannot hold it ({}): nothing to compare\n", e.what());
-      di << text.c_str();
+      print(di, text);
       return 0;
     }
     const bool round_trip = same_after_round_trip(c, occt::from_occt(occt::to_occt(c)));
     const std::vector<Check> checks = checks_of(c, measure(c, *peer), round_trip);
-    text += fmt::format("  {:<48} {:>6} {:>11} {:>11} {:>9}  {}\n", "check", "n", "max abs", "max rel", "limit", "");
+    text += fmt::format("  {:<48} {:>6} {:>11} {:>11} {:>9}\n", "check", "n", "max abs", "max rel", "limit");
     bool ok = true;
     for (const auto& k : checks) {
       ok = ok && k.ok;
@@ -177,7 +177,7 @@ int verify(Draw_Interpretor& di, Standard_Integer argc, const char** argv) {
               "(configure with -DCASTEL_WITH_CGAL=ON)\n";
     text += "  inflections and curvature extrema vs exact: not applicable (planar curves only)\n";
     text += ok ? "all checks passed\n" : "some checks FAILED\n";
-    di << text.c_str();
+    print(di, text);
     return 0;
   });
 }

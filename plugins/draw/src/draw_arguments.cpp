@@ -37,19 +37,24 @@ TopoDS_Shape shape_variable(const char* name) {
   return DBRep::Get(n, TopAbs_SHAPE, Standard_False);
 }
 
+void print(Draw_Interpretor& di, std::string text) {
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  di << text.c_str();
+}
+
 int run_command(Draw_Interpretor& di, const char* command, const char* usage, const std::function<int()>& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    di << command << ": " << e.what() << "\nusage: " << usage << "\n";
+    print(di, std::string(command) + ": " + e.what() + "\nusage: " + usage);
   } catch (const Error& e) {
-    di << command << ": " << e.what() << "\n";
+    print(di, std::string(command) + ": " + e.what());
   } catch (const Standard_Failure& e) {
-    di << command << ": OCCT: " << e.DynamicType()->Name() << ": " << e.GetMessageString() << "\n";
+    print(di, std::string(command) + ": OCCT: " + e.DynamicType()->Name() + ": " + e.GetMessageString());
   } catch (const std::bad_alloc&) {
-    di << command << ": out of memory\n";
+    print(di, std::string(command) + ": out of memory");
   } catch (const std::exception& e) {
-    di << command << ": internal: " << e.what() << "\n";
+    print(di, std::string(command) + ": internal: " + e.what());
   }
   return 1;
 }

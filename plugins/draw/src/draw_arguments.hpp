@@ -31,6 +31,9 @@ Handle(Geom_Curve) curve_variable(const char* name);
 /// The DRAW variable `name` as a shape, or a null shape when it is not one.
 TopoDS_Shape shape_variable(const char* name);
 
+/// `text` as the command's result, without its last newline (DRAW ends each result with one).
+void print(Draw_Interpretor& di, std::string text);
+
 /// Runs `body`; castel::Error and OCCT's Standard_Failure become "command: message" on `di`
 /// and 1, a UsageError adds "usage: <usage>".
 int run_command(Draw_Interpretor& di, const char* command, const char* usage, const std::function<int()>& body);

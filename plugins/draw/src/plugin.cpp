@@ -15,7 +15,6 @@ struct Plugin {
     add_tessellate(di);
     add_convert(di);
     add_verify(di);
-    di << "castel: commands castel_analyze, castel_tessellate, castel_convert, castel_verify (help castel)\n";
   }
 };
 
