@@ -1,0 +1,343 @@
+#include "castel/batch_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "castel/bspline_decomposition.hpp"
+#include "castel/compensated_de_boor.hpp"
+#include "castel/double_double.hpp"
+#include "castel/error.hpp"
+
+namespace castel {
+
+namespace {
+
+// Points per block: Horner's steps run over a block's points in the innermost loop, which
+// the compiler turns into SIMD (2 doubles with SSE2, 4 with AVX when enabled).
+constexpr std::size_t block = 8;
+
+// The Taylor coefficients c_j = f^(j)(centre) R^j / j! of the piece's homogeneous
+// coordinates, rounded once from double-double; M of them per power.
+template <int D>
+bool piece_coefficients(int p, std::span<const double> knots, std::span<const Vec<D>> poles,
+                        std::span<const double> weights, double centre, DoubleDouble radius,
+                        double* c) {
+  const auto n = static_cast<std::size_t>(p) + 1;
+  std::vector<DoubleDoubleVec<D>> h(n);
+  std::vector<DoubleDoubleVec<2>> w;
+  if (weights.empty()) {
+    compensated_derivatives<D, DoubleDoubleVec<D>>(p, knots, poles, {}, centre, std::span(h));
+  } else {
+    // The homogeneous polynomial (w P, w): its first D coordinates, then w beside a 0.
+    std::vector<Vec<D>> wp(n);
+    std::vector<Vec<2>> ww(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      wp[i] = weights[i] * poles[i];
+      ww[i] = {{weights[i], 0.0}};
+    }
+    w.resize(n);
+    compensated_derivatives<D, DoubleDoubleVec<D>>(p, knots, wp, {}, centre, std::span(h));
+    compensated_derivatives<2, DoubleDoubleVec<2>>(p, knots, ww, {}, centre, std::span(w));
+  }
+  const int M = weights.empty() ? D : D + 1;
+  DoubleDouble factor(1.0);  // R^j / j!
+  bool finite = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j > 0) factor = factor * radius / DoubleDouble(static_cast<double>(j));
+    for (int m = 0; m < M; ++m) {
+      const DoubleDouble v = (m < D ? h[j][static_cast<std::size_t>(m)] : w[j][0]) * factor;
+      c[j * static_cast<std::size_t>(M) + static_cast<std::size_t>(m)] = v.hi;
+      finite = finite && std::isfinite(v.hi);
+    }
+  }
+  return finite;
+}
+
+// Horner on B points of one piece: acc[m][l] = sum_j c_j x_l^j for each homogeneous
+// coordinate m, then the point (divided by w when rational).
+template <int D, int M, std::size_t B>
+void horner_points(const double* c, int p, double centre, double inverse_radius, const double* t,
+                   Vec<D>* out) {
+  double x[B];
+  for (std::size_t l = 0; l < B; ++l) x[l] = (t[l] - centre) * inverse_radius;
+  double acc[M][B];
+  const auto P = static_cast<std::size_t>(p);
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t l = 0; l < B; ++l) acc[m][l] = c[P * M + m];
+  for (std::size_t j = P; j-- > 0;)
+    for (std::size_t m = 0; m < M; ++m) {
+      const double cj = c[j * M + m];
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + cj;
+    }
+  if constexpr (M == D) {
+    for (std::size_t l = 0; l < B; ++l)
+      for (std::size_t d = 0; d < D; ++d) out[l][d] = acc[d][l];
+  } else {
+    for (std::size_t l = 0; l < B; ++l)
+      for (std::size_t d = 0; d < D; ++d) out[l][d] = acc[d][l] / acc[D][l];
+  }
+}
+
+template <int D, int M>
+void run_points(const double* c, int p, double centre, double inverse_radius, const double* t,
+                std::size_t n, Vec<D>* out) {
+  std::size_t i = 0;
+  for (; i + block <= n; i += block) horner_points<D, M, block>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i < n; ++i) horner_points<D, M, 1>(c, p, centre, inverse_radius, t + i, out + i);
+}
+
+// Horner with derivatives (the Taylor shift's first K + 1 rows) on B points:
+// d[q][m][l] = g^(q)(x_l) / q! of the normalised piece g, then f^(q) = q! R^-q g^(q) and,
+// when rational, the quotient rule (The NURBS Book eq. 4.8). d holds (K + 1) M B doubles.
+template <int D, int M, std::size_t B>
+void horner_derivatives(const double* c, int p, int K, int k, double centre, double inverse_radius,
+                        const double* t, Vec<D>* out, double* d) {
+  const auto P = static_cast<std::size_t>(p), KK = static_cast<std::size_t>(K);
+  const auto at = [&](std::size_t q, std::size_t m) { return d + (q * M + m) * B; };
+  double x[B];
+  for (std::size_t l = 0; l < B; ++l) x[l] = (t[l] - centre) * inverse_radius;
+  for (std::size_t i = 0; i < (KK + 1) * M * B; ++i) d[i] = 0;
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t l = 0; l < B; ++l) at(0, m)[l] = c[P * M + m];
+  for (std::size_t j = P; j-- > 0;) {
+    for (std::size_t q = std::min(KK, P - j); q >= 1; --q)
+      for (std::size_t m = 0; m < M; ++m) {
+        double* dq = at(q, m);
+        const double* dp = at(q - 1, m);
+        for (std::size_t l = 0; l < B; ++l) dq[l] = dq[l] * x[l] + dp[l];
+      }
+    for (std::size_t m = 0; m < M; ++m) {
+      double* d0 = at(0, m);
+      const double cj = c[j * M + m];
+      for (std::size_t l = 0; l < B; ++l) d0[l] = d0[l] * x[l] + cj;
+    }
+  }
+  double scale = 1;  // q! R^-q
+  for (std::size_t q = 1; q <= KK; ++q) {
+    scale *= static_cast<double>(q) * inverse_radius;
+    for (std::size_t m = 0; m < M; ++m)
+      for (std::size_t l = 0; l < B; ++l) at(q, m)[l] *= scale;
+  }
+  const auto stride = static_cast<std::size_t>(k) + 1;
+  for (std::size_t l = 0; l < B; ++l) {
+    Vec<D>* o = out + l * stride;
+    if constexpr (M == D) {
+      for (std::size_t q = 0; q <= KK; ++q)
+        for (std::size_t e = 0; e < D; ++e) o[q][e] = at(q, e)[l];
+      for (std::size_t q = KK + 1; q < stride; ++q) o[q] = Vec<D>{};
+    } else {
+      // Every order of a rational curve, from the homogeneous ones (0 above the degree).
+      for (std::size_t q = 0; q < stride; ++q) {
+        Vec<D> v;
+        if (q <= KK)
+          for (std::size_t e = 0; e < D; ++e) v[e] = at(q, e)[l];
+        for (std::size_t i = 1; i <= std::min(q, KK); ++i)
+          v -= (binomial(static_cast<int>(q), static_cast<int>(i)) * at(i, D)[l]) * o[q - i];
+        o[q] = v / at(0, D)[l];
+      }
+    }
+  }
+}
+
+template <int D, int M>
+void run_derivatives(const double* c, int p, int k, double centre, double inverse_radius, const double* t,
+                     std::size_t n, Vec<D>* out) {
+  const int K = std::min(k, p);
+  const auto stride = static_cast<std::size_t>(k) + 1;
+  std::size_t i = 0;
+  if (K <= 3) {
+    double d[4 * M * block];
+    for (; i + block <= n; i += block)
+      horner_derivatives<D, M, block>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d);
+    for (; i < n; ++i) horner_derivatives<D, M, 1>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d);
+    return;
+  }
+  std::vector<double> d((static_cast<std::size_t>(K) + 1) * M);
+  for (; i < n; ++i)
+    horner_derivatives<D, M, 1>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d.data());
+}
+
+}  // namespace
+
+template <int D>
+BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
+    : curve_(curve),
+      degree_(curve.degree()),
+      rational_(curve.is_rational()),
+      homogeneous_(curve.is_rational() ? D + 1 : D),
+      first_(curve.domain().first),
+      last_(curve.domain().last) {
+  const int p = degree_, n = curve.pole_count();
+  const auto& u = curve.knots();
+  const int m = (p + 2) / 3;  // pieces per span: ceil(p / 3)
+  const std::size_t per_piece = (static_cast<std::size_t>(p) + 1) * static_cast<std::size_t>(homogeneous_);
+  breaks_.push_back(first_);
+  for (int i = p; i < n; ++i) {
+    const double lo = u[static_cast<std::size_t>(i)], hi = u[static_cast<std::size_t>(i) + 1];
+    if (!(lo < hi)) continue;
+    // m equal pieces, or one where the span is too short for its inner breaks to differ.
+    std::vector<double> cuts{lo};
+    for (int s = 1; s < m; ++s) cuts.push_back(lo + (hi - lo) * (static_cast<double>(s) / m));
+    cuts.push_back(hi);
+    if (!std::is_sorted(cuts.begin(), cuts.end(), std::less_equal<>{})) cuts = {lo, hi};
+    const auto piece = curve.span_piece(i);
+    for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
+      const double a = cuts[s], b = cuts[s + 1];
+      const double centre = a + (b - a) / 2;
+      const double inverse_radius = 2 / (b - a);
+      coefficients_.resize(coefficients_.size() + per_piece);
+      double* c = coefficients_.data() + coefficients_.size() - per_piece;
+      // x = (t - centre) / radius exactly as evaluation rounds it: R = 1 / inverse_radius.
+      if (!piece_coefficients<D>(p, piece.knots, piece.poles, piece.weights, centre,
+                                 DoubleDouble(1.0) / inverse_radius, c)) {
+        // Derivatives beyond the doubles (very short spans of high degree): the same
+        // polynomial with its knots mapped to x first, R = 1.
+        std::vector<double> mapped(piece.knots.begin(), piece.knots.end());
+        for (double& k : mapped) k = (k - centre) * inverse_radius;
+        piece_coefficients<D>(p, mapped, piece.poles, piece.weights, 0.0, DoubleDouble(1.0), c);
+      }
+      centres_.push_back(centre);
+      inverse_radii_.push_back(inverse_radius);
+      breaks_.push_back(b);
+    }
+  }
+  const int count = piece_count();
+  const auto buckets = static_cast<std::size_t>(2 * count);
+  bucket_scale_ = static_cast<double>(buckets) / (last_ - first_);
+  bucket_first_.resize(buckets + 1);
+  for (std::size_t q = 0; q <= buckets; ++q) {
+    const double edge = first_ + static_cast<double>(q) / bucket_scale_;
+    const auto it = std::upper_bound(breaks_.begin() + 1, breaks_.end() - 1, edge);
+    bucket_first_[q] = static_cast<int>(it - (breaks_.begin() + 1));
+  }
+}
+
+template <int D>
+BSplineEvaluator<D>::BSplineEvaluator(const Bezier<D>& curve) : BSplineEvaluator(to_bspline(curve)) {}
+
+// The piece of t in [first, last]: Side::right the last with breaks[k] <= t, Side::left the
+// first with t <= breaks[k + 1]; the bucket of t (widened by one each way against rounding)
+// bounds a binary search, and a walk fixes what rounding may still have moved.
+template <int D>
+int BSplineEvaluator<D>::locate(double t, Side side) const {
+  const int last = piece_count() - 1;
+  const int buckets = static_cast<int>(bucket_first_.size()) - 1;
+  const int q = std::clamp(static_cast<int>((t - first_) * bucket_scale_), 0, buckets - 1);
+  const int lo = bucket_first_[static_cast<std::size_t>(std::max(q - 1, 0))];
+  const int hi = bucket_first_[static_cast<std::size_t>(std::min(q + 2, buckets))];
+  const auto begin = breaks_.begin() + lo + 1, end = breaks_.begin() + hi + 1;
+  int k = lo + static_cast<int>((side == Side::right ? std::upper_bound(begin, end, t) : std::lower_bound(begin, end, t)) - begin);
+  k = std::min(k, last);
+  const auto at = [&](int i) { return breaks_[static_cast<std::size_t>(i)]; };
+  if (side == Side::right) {
+    while (k > 0 && t < at(k)) --k;
+    while (k < last && t >= at(k + 1)) ++k;
+  } else {
+    while (k > 0 && t <= at(k)) --k;
+    while (k < last && t > at(k + 1)) ++k;
+  }
+  return k;
+}
+
+template <int D>
+int BSplineEvaluator<D>::locate_from(double t, int hint, Side side) const {
+  const int last = piece_count() - 1;
+  const auto at = [&](int i) { return breaks_[static_cast<std::size_t>(i)]; };
+  // A sorted run: t is in the hint's piece or one of the next two.
+  for (int k = hint; k <= std::min(hint + 2, last); ++k) {
+    const bool in = side == Side::right ? (t >= at(k) || k == 0) && (t < at(k + 1) || k == last)
+                                        : (t > at(k) || k == 0) && (t <= at(k + 1) || k == last);
+    if (in) return k;
+  }
+  return locate(t, side);
+}
+
+template <int D>
+template <class Kernel>
+void BSplineEvaluator<D>::for_each_run(std::span<const double> t, std::size_t stride, std::span<Vec<D>> out,
+                                       Extrapolation policy, Side side, int k, Kernel&& kernel) const {
+  const std::size_t n = t.size();
+  const int last = piece_count() - 1;
+  int piece = 0;
+  for (std::size_t i = 0; i < n;) {
+    const double ti = t[i];
+    if (!(ti >= first_ && ti <= last_)) {
+      const double v = curve_.parameter(ti, policy);  // BSpline::evaluate's errors
+      if (v >= first_ && v <= last_) {
+        kernel(locate(v, side), &v, 1, &out[i * stride]);
+      } else if (k == 0) {  // extended: the power form is only accurate on its piece
+        out[i] = curve_.evaluate(v, Extrapolation::extend, side);
+      } else {
+        const auto d = curve_.derivatives(v, k, Extrapolation::extend, side);
+        std::copy(d.begin(), d.end(), out.begin() + static_cast<std::ptrdiff_t>(i * stride));
+      }
+      ++i;
+      continue;
+    }
+    piece = locate_from(ti, piece, side);
+    // The run of the next parameters in the same piece (and in the domain).
+    const auto P = static_cast<std::size_t>(piece);
+    std::size_t j = i + 1;
+    if (side == Side::right) {
+      const double lo = breaks_[P];
+      const double hi = piece == last ? std::nextafter(last_, std::numeric_limits<double>::infinity()) : breaks_[P + 1];
+      while (j < n && t[j] >= lo && t[j] < hi) ++j;
+    } else {
+      const double lo = piece == 0 ? std::nextafter(first_, -std::numeric_limits<double>::infinity()) : breaks_[P];
+      const double hi = breaks_[P + 1];
+      while (j < n && t[j] > lo && t[j] <= hi) ++j;
+    }
+    kernel(piece, &t[i], j - i, &out[i * stride]);
+    i = j;
+  }
+}
+
+template <int D>
+void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> out, Extrapolation policy,
+                                   Side side) const {
+  if (out.size() != t.size())
+    throw Error("out: " + std::to_string(t.size()) + " points are needed (one per parameter), got " +
+                std::to_string(out.size()));
+  const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
+  for_each_run(t, 1, out, policy, side, 0, [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
+    const auto P = static_cast<std::size_t>(piece);
+    const double* c = coefficients_.data() + P * per_piece;
+    if (rational_)
+      run_points<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], ts, n, o);
+    else
+      run_points<D, D>(c, degree_, centres_[P], inverse_radii_[P], ts, n, o);
+  });
+}
+
+template <int D>
+void BSplineEvaluator<D>::derivatives(std::span<const double> t, int k, std::span<Vec<D>> out,
+                                      Extrapolation policy, Side side) const {
+  if (k < 0) throw Error("derivative order k = " + std::to_string(k) + " must be >= 0");
+  const auto stride = static_cast<std::size_t>(k) + 1;
+  if (out.size() != t.size() * stride)
+    throw Error("out: " + std::to_string(t.size() * stride) + " vectors are needed (k + 1 = " +
+                std::to_string(stride) + " per parameter), got " + std::to_string(out.size()));
+  const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
+  for_each_run(t, stride, out, policy, side, k, [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
+    const auto P = static_cast<std::size_t>(piece);
+    const double* c = coefficients_.data() + P * per_piece;
+    if (rational_)
+      run_derivatives<D, D + 1>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
+    else
+      run_derivatives<D, D>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
+  });
+}
+
+template <int D>
+Vec<D> BSplineEvaluator<D>::evaluate(double t, Extrapolation policy, Side side) const {
+  Vec<D> point;
+  evaluate(std::span(&t, 1), std::span(&point, 1), policy, side);
+  return point;
+}
+
+template class BSplineEvaluator<2>;
+template class BSplineEvaluator<3>;
+
+}  // namespace castel
