@@ -19,3 +19,10 @@ target_compile_definitions(bench_analysis PRIVATE CASTEL_REAL_DATA_DEFAULT="${_c
 add_executable(bench_tessellation bench_tessellation.cpp)
 target_link_libraries(bench_tessellation PRIVATE castel::kernel castel::occt TKGeomBase benchmark::benchmark castel_warnings)
 target_compile_definitions(bench_tessellation PRIVATE CASTEL_REAL_DATA_DEFAULT="${_castel_bench_real}")
+
+# Evaluation against OCCT, SISL (Debian's libsisl-dev: the static /usr/lib/libsisl.a) and
+# Boost.Math's cardinal_cubic_b_spline (header-only).
+find_library(CASTEL_SISL_LIBRARY NAMES sisl REQUIRED)
+add_executable(bench_evaluation bench_evaluation.cpp)
+target_link_libraries(bench_evaluation PRIVATE castel::kernel castel::occt ${CASTEL_SISL_LIBRARY} m
+                      benchmark::benchmark castel_warnings)

@@ -80,6 +80,24 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
   }
 }
 
+// The same on B points each in its own piece (random parameters): coefficient c[l], centre
+// and inverse radius per point; the points' Horner chains are independent, so they overlap.
+template <int D, int M, std::size_t B>
+void horner_scattered(const double* const* c, int p, const double* centre, const double* inverse_radius,
+                      const double* t, Vec<D>* out) {
+  double x[B];
+  for (std::size_t l = 0; l < B; ++l) x[l] = (t[l] - centre[l]) * inverse_radius[l];
+  double acc[M][B];
+  const auto P = static_cast<std::size_t>(p);
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t l = 0; l < B; ++l) acc[m][l] = c[l][P * M + m];
+  for (std::size_t j = P; j-- > 0;)
+    for (std::size_t m = 0; m < M; ++m)
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + c[l][j * M + m];
+  for (std::size_t l = 0; l < B; ++l)
+    for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
+}
+
 template <int D, int M>
 void run_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                 std::size_t n, Vec<D>* out) {
@@ -212,6 +230,34 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
     const auto it = std::upper_bound(breaks_.begin() + 1, breaks_.end() - 1, edge);
     bucket_first_[q] = static_cast<int>(it - (breaks_.begin() + 1));
   }
+  // The branchless walk of locate_scattered: from a piece at or before t's, walk_steps_
+  // steps of k += (t past walk_[k]), walk_ the breaks after each piece then +inf.
+  walk_start_.resize(buckets);
+  int steps = 1;
+  for (std::size_t q = 0; q < buckets; ++q) {
+    walk_start_[q] = std::max(0, bucket_first_[q] - 1);
+    steps = std::max(steps, bucket_first_[q + 1] + 2 - walk_start_[q]);
+  }
+  walk_steps_ = std::min(steps, 16);  // beyond, locate's binary search takes over
+  walk_.assign(static_cast<std::size_t>(count + walk_steps_), std::numeric_limits<double>::infinity());
+  for (int k = 0; k + 1 < count; ++k) walk_[static_cast<std::size_t>(k)] = breaks_[static_cast<std::size_t>(k) + 1];
+}
+
+template <int D>
+int BSplineEvaluator<D>::locate_scattered(double t, Side side) const {
+  const int last = piece_count() - 1;
+  const int buckets = static_cast<int>(walk_start_.size());
+  const int q = std::clamp(static_cast<int>((t - first_) * bucket_scale_), 0, buckets - 1);
+  int k = walk_start_[static_cast<std::size_t>(q)];
+  if (side == Side::right)
+    for (int s = 0; s < walk_steps_; ++s) k += t >= walk_[static_cast<std::size_t>(k)];
+  else
+    for (int s = 0; s < walk_steps_; ++s) k += t > walk_[static_cast<std::size_t>(k)];
+  k = std::min(k, last);
+  const auto at = [&](int i) { return breaks_[static_cast<std::size_t>(i)]; };
+  const bool found = side == Side::right ? (k == 0 || t >= at(k)) && (k == last || t < at(k + 1))
+                                         : (k == 0 || t > at(k)) && (k == last || t <= at(k + 1));
+  return found ? k : locate(t, side);
 }
 
 template <int D>
@@ -301,14 +347,49 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
     throw Error("out: " + std::to_string(t.size()) + " points are needed (one per parameter), got " +
                 std::to_string(out.size()));
   const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
-  for_each_run(t, 1, out, policy, side, 0, [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
-    const auto P = static_cast<std::size_t>(piece);
-    const double* c = coefficients_.data() + P * per_piece;
-    if (rational_)
-      run_points<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], ts, n, o);
-    else
-      run_points<D, D>(c, degree_, centres_[P], inverse_radii_[P], ts, n, o);
-  });
+  const auto runs = [&](std::span<const double> ts, std::span<Vec<D>> os) {
+    for_each_run(ts, 1, os, policy, side, 0, [&](int piece, const double* tp, std::size_t n, Vec<D>* o) {
+      const auto P = static_cast<std::size_t>(piece);
+      const double* c = coefficients_.data() + P * per_piece;
+      if (rational_)
+        run_points<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
+      else
+        run_points<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
+    });
+  };
+  // Chunks: a sorted one by runs of pieces, any other by blocks of points each in its piece.
+  constexpr std::size_t chunk = 256;
+  for (std::size_t i0 = 0; i0 < t.size(); i0 += chunk) {
+    const std::size_t n = std::min(chunk, t.size() - i0);
+    const auto ts = t.subspan(i0, n);
+    const auto os = out.subspan(i0, n);
+    if (std::is_sorted(ts.begin(), ts.end())) {
+      runs(ts, os);
+      continue;
+    }
+    std::size_t i = 0;
+    for (; i + block <= n; i += block) {
+      const double* c[block];
+      double centre[block], inverse_radius[block];
+      bool inside = true;
+      for (std::size_t l = 0; l < block; ++l) inside = inside && ts[i + l] >= first_ && ts[i + l] <= last_;
+      if (!inside) {  // the policy's path, point by point
+        runs(ts.subspan(i, block), os.subspan(i, block));
+        continue;
+      }
+      for (std::size_t l = 0; l < block; ++l) {
+        const auto P = static_cast<std::size_t>(locate_scattered(ts[i + l], side));
+        c[l] = coefficients_.data() + P * per_piece;
+        centre[l] = centres_[P];
+        inverse_radius[l] = inverse_radii_[P];
+      }
+      if (rational_)
+        horner_scattered<D, D + 1, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
+      else
+        horner_scattered<D, D, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
+    }
+    if (i < n) runs(ts.subspan(i), os.subspan(i));
+  }
 }
 
 template <int D>

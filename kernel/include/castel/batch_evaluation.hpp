@@ -69,6 +69,7 @@ class BSplineEvaluator {
  private:
   int locate(double t, Side side) const;
   int locate_from(double t, int hint, Side side) const;
+  int locate_scattered(double t, Side side) const;
   template <class Kernel>
   void for_each_run(std::span<const double> t, std::size_t stride, std::span<Vec<D>> out,
                     Extrapolation policy, Side side, int k, Kernel&& kernel) const;
@@ -83,6 +84,9 @@ class BSplineEvaluator {
   std::vector<double> coefficients_;  // piece, power j, coordinate: (p + 1) homogeneous_ per piece
   std::vector<int> bucket_first_;     // the piece holding each bucket's left end, and one more
   double bucket_scale_;               // buckets per unit of parameter
+  std::vector<int> walk_start_;       // per bucket, a piece at or before any of its parameters'
+  std::vector<double> walk_;          // breaks_[k + 1], then +inf: the branchless walk's steps
+  int walk_steps_;
 };
 
 extern template class BSplineEvaluator<2>;
