@@ -77,7 +77,8 @@ if(TARGET test_html_report)
   find_package(fmt REQUIRED)
   target_sources(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/html_report.cpp
                  ${PROJECT_SOURCE_DIR}/plugins/cli/src/svg_drawing.cpp
-                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp)
+                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp
+                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/continuity_text.cpp)
   target_include_directories(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
   target_link_libraries(test_html_report PRIVATE fmt::fmt)
 endif()

@@ -29,6 +29,7 @@
 #include "batch_files.hpp"
 #include "batch_run.hpp"
 #include "commands.hpp"
+#include "continuity_text.hpp"
 #include "document_continuity.hpp"
 #include "html_report.hpp"
 #include "input.hpp"
@@ -84,8 +85,6 @@ ContinuityTolerances tolerances(const AnalyzeOptions& o) {
   return t;
 }
 
-std::string level(int g, char kind) { return g < 0 ? std::string("none") : fmt::format("{}{}", kind, g); }
-
 // JSON has no infinity: a curvature not measured (below G1) or infinite is null.
 nlohmann::json number_or_null(bool measured, double x) {
   return measured && std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
@@ -120,68 +119,9 @@ nlohmann::json as_json(const DocumentContinuity& a, const Place& p) {
   return out;
 }
 
-std::string place_name(const DocumentContinuity& a, const Place& p, bool with_wire = true) {
-  if (p.kind == "joint")
-    return fmt::format("joint {} -> {}{}", a.names[p.curves[0]], a.names[p.curves[1]],
-                       with_wire ? " (wire " + a.wires[p.wire].name + ")" : std::string());
-  if (p.kind == "knot") return fmt::format("knot {} t={:.6g} (m={})", a.names[p.curves[0]], p.t[0], p.multiplicity);
-  return fmt::format("seam {}", a.names[p.curves[0]]);
-}
-
-// The measured columns first, so that they line up whatever the names; the place and the
-// reason last. K rel is |K_out - K_in| / max |K|, the G2 criterion on the curvature vectors.
-const char* const table_header = "  G    C    gap        angle deg  speed    k in       k out      K rel     place: reason\n";
-
-std::string text_line(const DocumentContinuity& a, const Place& p) {
-  const JointContinuity& j = p.joint;
-  const auto k = [&](double x) { return j.curvature_measured ? fmt::format("{:.4g}", x) : std::string("-"); };
-  return fmt::format("  {:<4} {:<4} {:<10.3g} {:<10.4g} {:<8} {:<10} {:<10} {:<9} {}{}{}\n", level(j.G, 'G'),
-                     level(j.C, 'C'), j.gap, j.angle_deg, j.speed_ratio ? fmt::format("{:.4g}", *j.speed_ratio) : "-",
-                     k(j.curvature_in), k(j.curvature_out), k(j.curvature_vector_rel), place_name(a, p),
-                     j.reason.empty() ? "" : ": ", j.reason);
-}
-
-struct Counts {
-  int by_level[5] = {0, 0, 0, 0, 0};  // none (a gap), G0..G3
-  int joints = 0, knots = 0, seams = 0;
-  void add(const Place& p) {
-    ++by_level[p.joint.G + 1];
-    (p.kind == "joint" ? joints : p.kind == "knot" ? knots : seams) += 1;
-  }
-  std::string levels() const {
-    return fmt::format("G3 {}, G2 {}, G1 {}, G0 {}, gaps {}", by_level[4], by_level[3], by_level[2], by_level[1],
-                       by_level[0]);
-  }
-  nlohmann::json as_json() const {
-    return {{"joints", joints}, {"knots", knots}, {"seams", seams}, {"G3", by_level[4]}, {"G2", by_level[3]},
-            {"G1", by_level[2]}, {"G0", by_level[1]}, {"gaps", by_level[0]}};
-  }
-};
-
-Counts counts(const DocumentContinuity& a, const std::vector<std::size_t>& places) {
-  Counts c;
-  for (std::size_t i : places) c.add(a.places[i]);
-  return c;
-}
-
-// A wire's worst place (the first of its places under `worse`), if it has any.
-std::optional<std::size_t> worst_place(const DocumentContinuity& a, const WireContinuity& w) {
-  if (w.places.empty()) return std::nullopt;
-  return *std::min_element(w.places.begin(), w.places.end(),
-                           [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
-}
-
-std::string plural(std::size_t n, const char* what) { return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"); }
-
-std::string wire_line(const DocumentContinuity& a, const WireContinuity& w) {
-  const auto worst = worst_place(a, w);
-  const Counts c = counts(a, w.places);
-  return fmt::format("  {:<4} wire {}: {}, {}; {}, {}, {}: {}{}\n",
-                     worst ? level(a.places[*worst].joint.G, 'G') : std::string("-"), w.name,
-                     w.closed ? "closed" : "open", plural(w.curves.size(), "curve"),
-                     plural(static_cast<std::size_t>(c.joints), "joint"), plural(static_cast<std::size_t>(c.knots), "knot"),
-                     plural(static_cast<std::size_t>(c.seams), "seam"), c.levels(),
-                     worst ? "; worst " + place_name(a, a.places[*worst], false) : std::string());
+nlohmann::json counts_json(const ContinuityCounts& c) {
+  return {{"joints", c.joints}, {"knots", c.knots}, {"seams", c.seams}, {"G3", c.by_level[4]}, {"G2", c.by_level[3]},
+          {"G1", c.by_level[2]}, {"G0", c.by_level[1]}, {"gaps", c.by_level[0]}};
 }
 
 // The comb of every curve at one scale: its 95th-percentile tooth a tenth of the document's
@@ -387,18 +327,8 @@ Action add_analyze(CLI::App& app) {
       const ContinuityTolerances& tol = measured.tolerances;
       const DocumentContinuity& a = measured.continuity;
       for (const auto& p : a.places) r.below_fail_on = r.below_fail_on || p.joint.G < required;
-      std::vector<std::size_t> order(a.places.size());
-      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
-      std::vector<std::size_t> wires(a.wires.size());
-      for (std::size_t i = 0; i < wires.size(); ++i) wires[i] = i;
-      // By their worst places; a wire without any (one open curve without knots) last.
-      std::stable_sort(wires.begin(), wires.end(), [&](std::size_t x, std::size_t y) {
-        const auto px = worst_place(a, a.wires[x]), py = worst_place(a, a.wires[y]);
-        return px && (!py || worse(a.places[*px], a.places[*py]));
-      });
-      const Counts all = counts(a, order);
+      const std::vector<std::size_t> order = places_worst_first(a), wires = wires_worst_first(a);
+      const ContinuityCounts all = counts(a, order);
       if (o->format != "text") {
         // DESIGN.md: joints, worst first; every curve in the file's order with its knots and seam.
         nlohmann::json joints = nlohmann::json::array(), curves = nlohmann::json::array(),
@@ -413,13 +343,13 @@ Action add_analyze(CLI::App& app) {
         }
         for (std::size_t w : wires) {
           const WireContinuity& wire = a.wires[w];
-          const auto worst = worst_place(a, wire);
+          const auto worst = worst_place(a, wire.places);
           wire_list.push_back({{"name", wire.name},
                                {"curves", names_of(a, wire.curves)},
                                {"closed", wire.closed},
                                {"G", worst ? nlohmann::json(a.places[*worst].joint.G) : nlohmann::json(nullptr)},
                                {"C", worst ? nlohmann::json(a.places[*worst].joint.C) : nlohmann::json(nullptr)},
-                               {"counts", counts(a, wire.places).as_json()}});
+                               {"counts", counts_json(counts(a, wire.places))}});
         }
         nlohmann::json file = {{"file", f},
                                {"units", units},
@@ -428,7 +358,7 @@ Action add_analyze(CLI::App& app) {
                                  {"angle_deg", tol.angle_deg},
                                  {"curvature", tol.curvature},
                                  {"derivative", tol.derivative}}},
-                               {"counts", all.as_json()},
+                               {"counts", counts_json(all)},
                                {"joints", std::move(joints)},
                                {"wires", std::move(wire_list)},
                                {"curves", std::move(curves)}};
@@ -439,21 +369,7 @@ Action add_analyze(CLI::App& app) {
         }
         r.json = std::move(file);
       } else {
-        std::string& text = r.text;
-        const std::size_t shown = std::min(order.size(), o->worst.value_or(order.size()));
-        text += fmt::format("{}: {} ({}, {}, {}): {}\n", f, plural(order.size(), "place"),
-                            plural(static_cast<std::size_t>(all.joints), "joint"),
-                            plural(static_cast<std::size_t>(all.knots), "knot"),
-                            plural(static_cast<std::size_t>(all.seams), "seam"), all.levels());
-        text += tolerance_line(tol, *o, units);
-        if (shown > 0) text += table_header;
-        for (std::size_t i = 0; i < shown; ++i) text += text_line(a, a.places[order[i]]);
-        if (shown > 0 && shown < order.size()) text += fmt::format("  ... and {} better places\n", order.size() - shown);
-        const std::size_t shown_wires = std::min(wires.size(), o->worst.value_or(wires.size()));
-        if (shown_wires > 0) text += fmt::format("  {}, worst first:\n", plural(wires.size(), "wire"));
-        for (std::size_t i = 0; i < shown_wires; ++i) text += wire_line(a, a.wires[wires[i]]);
-        if (shown_wires > 0 && shown_wires < wires.size())
-          text += fmt::format("  ... and {} better wires\n", wires.size() - shown_wires);
+        r.text = continuity_text(f, a, tolerance_line(tol, *o, units), o->worst);
       }
       return r;
     };

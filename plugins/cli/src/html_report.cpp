@@ -15,6 +15,7 @@
 #include "castel/curvature_comb.hpp"
 #include "castel/error.hpp"
 #include "castel/tessellation.hpp"
+#include "continuity_text.hpp"
 #include "svg_drawing.hpp"
 
 namespace castel::cli {
@@ -59,12 +60,8 @@ std::string angle(double deg) {
                                : value(deg);
 }
 
-std::string plural(std::size_t n, const char* what) {
-  return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
-}
-
 // "bonnet → windscreen", "roof knot t=0.3 (m=1)", "tennis_ball_seam seam".
-std::string place_name(const DocumentContinuity& a, const Place& p) {
+std::string page_place_name(const DocumentContinuity& a, const Place& p) {
   if (p.kind == "joint") return a.names[p.curves[0]] + " \u2192 " + a.names[p.curves[1]];
   if (p.kind == "knot")
     return fmt::format("{} knot t={:.6g} (m={})", a.names[p.curves[0]], p.t[0], p.multiplicity);
@@ -74,7 +71,7 @@ std::string place_name(const DocumentContinuity& a, const Place& p) {
 std::string place_title(const DocumentContinuity& a, const Place& p, std::size_t rank) {
   const JointContinuity& j = p.joint;
   std::string t = fmt::format("#{} {} {}: {} {}, gap {:.3g}, angle {:.4g} deg", rank, p.kind,
-                              place_name(a, p), level_name(j.G), c_name(j.C), j.gap, j.angle_deg);
+                              page_place_name(a, p), level_name(j.G), c_name(j.C), j.gap, j.angle_deg);
   if (j.curvature_measured)
     t += fmt::format(", K rel {:.3g}, dK/ds rel {:.3g}", j.curvature_vector_rel,
                      j.curvature_rate_rel);
@@ -82,37 +79,14 @@ std::string place_title(const DocumentContinuity& a, const Place& p, std::size_t
   return t;
 }
 
-struct Counts {
-  std::size_t by_level[5] = {0, 0, 0, 0, 0};  // a gap, G0..G3
-  std::size_t joints = 0, knots = 0, seams = 0;
-};
-
-Counts counts(const DocumentContinuity& a, const std::vector<std::size_t>& places) {
-  Counts c;
-  for (std::size_t i : places) {
-    const Place& p = a.places[i];
-    ++c.by_level[p.joint.G + 1];
-    (p.kind == "joint" ? c.joints : p.kind == "knot" ? c.knots : c.seams) += 1;
-  }
-  return c;
-}
-
 // Coloured chips: "G3 12 · G2 30 ...", the levels present only.
-std::string level_chips(const Counts& c) {
+std::string level_chips(const ContinuityCounts& c) {
   std::string out;
   for (int g = 3; g >= -1; --g)
     if (c.by_level[g + 1] > 0)
       out += fmt::format("<span class=\"chip {}\">{} {}</span> ", level_class(g), level_name(g),
                          c.by_level[g + 1]);
   return out.empty() ? std::string("no places") : out;
-}
-
-std::optional<std::size_t> worst_of(const DocumentContinuity& a,
-                                    const std::vector<std::size_t>& places) {
-  if (places.empty()) return std::nullopt;
-  return *std::min_element(places.begin(), places.end(), [&](std::size_t x, std::size_t y) {
-    return worse(a.places[x], a.places[y]);
-  });
 }
 
 // A panel of the page: a wire, or a curve in no wire.
@@ -327,7 +301,7 @@ std::string place_row(const DocumentContinuity& a, const Place& p, std::size_t r
       "<td class=\"text\">{}</td>"
       "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td "
       "class=\"reason\">{}</td></tr>\n",
-      level_class(j.G), rank, level_name(j.G), c_name(j.C), p.kind, esc(place_name(a, p)),
+      level_class(j.G), rank, level_name(j.G), c_name(j.C), p.kind, esc(page_place_name(a, p)),
       esc(wire), value(j.gap, "{:.3g}"), angle(j.angle_deg),
       j.speed_ratio ? value(*j.speed_ratio) : std::string("&#8211;"), k(j.curvature_in),
       k(j.curvature_out), k(j.curvature_vector_rel), k(j.curvature_rate_rel), esc(j.reason));
@@ -339,10 +313,8 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
   const DocumentContinuity& a = f.continuity;
   const FileCurves<D> fc = file_curves(doc, a, o);
   // Worst first, as analyze's table: the rank labels the marks.
-  std::vector<std::size_t> order(a.places.size()), rank(a.places.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t x, std::size_t y) { return worse(a.places[x], a.places[y]); });
+  const std::vector<std::size_t> order = places_worst_first(a);
+  std::vector<std::size_t> rank(a.places.size());
   for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = r + 1;
   std::vector<std::string> wire_of(a.places.size());
   for (const auto& w : a.wires)
@@ -357,12 +329,12 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
       if (std::find(panel.curves.begin(), panel.curves.end(), c) == panel.curves.end())
         panel.curves.push_back(c);
     for (std::size_t c : w.curves) in_wire[c] = true;
-    const Counts n = counts(a, w.places);
-    const auto worst = worst_of(a, w.places);
+    const ContinuityCounts n = counts(a, w.places);
+    const auto worst = worst_place(a, w.places);
     panel.summary = fmt::format(
         "{}, {}: {}, {}, {}. {}{}", w.closed ? "closed" : "open", plural(w.curves.size(), "curve"),
         plural(n.joints, "joint"), plural(n.knots, "knot"), plural(n.seams, "seam"), level_chips(n),
-        worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
+        worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(page_place_name(a, a.places[*worst])))
               : std::string());
     panels.push_back(std::move(panel));
   }
@@ -371,13 +343,13 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     Panel panel{"curve " + a.names[c], {}, {c}, {}};
     for (std::size_t p = 0; p < a.places.size(); ++p)
       if (a.places[p].kind != "joint" && a.places[p].curves[0] == c) panel.places.push_back(p);
-    const Counts n = counts(a, panel.places);
-    const auto worst = worst_of(a, panel.places);
+    const ContinuityCounts n = counts(a, panel.places);
+    const auto worst = worst_place(a, panel.places);
     const BSpline<D>& b = fc.curves[c];
     panel.summary = fmt::format(
         "degree {}, {}, {}{}. {}{}", b.degree(), plural(b.poles().size(), "pole"),
         plural(n.knots, "interior knot"), n.seams > 0 ? ", closed" : "", level_chips(n),
-        worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
+        worst ? fmt::format(" worst: #{} {}", rank[*worst], esc(page_place_name(a, a.places[*worst])))
               : std::string());
     panels.push_back(std::move(panel));
   }
@@ -387,7 +359,7 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
   std::size_t left_out = 0;
   if (panels.size() > o.max_panels) {
     const auto worst_rank = [&](const Panel& p) {
-      const auto w = worst_of(a, p.places);
+      const auto w = worst_place(a, p.places);
       return w ? rank[*w] : a.places.size() + 1;
     };
     std::vector<std::size_t> by_rank(panels.size());
@@ -404,7 +376,7 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
     panels = std::move(chosen);
   }
 
-  const Counts all = counts(a, order);
+  const ContinuityCounts all = counts(a, order);
   const ContinuityTolerances& t = f.tolerances;
   std::string out = fmt::format("<section class=\"file\">\n<h2>{}</h2>\n", esc(f.file));
   out += fmt::format("<p class=\"summary\">{} {}, {}, {}D, in {}: {} ({}, {}, {}). {}</p>\n",
@@ -426,8 +398,8 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
         "th><th>seams</th>"
         "<th>worst</th><th>worst place</th><th>levels</th></tr>\n";
     for (const auto& w : a.wires) {
-      const Counts n = counts(a, w.places);
-      const auto worst = worst_of(a, w.places);
+      const ContinuityCounts n = counts(a, w.places);
+      const auto worst = worst_place(a, w.places);
       const int g = worst ? a.places[*worst].joint.G : 3;
       out += fmt::format(
           "<tr><td "
@@ -436,7 +408,7 @@ std::string file_section(const AnalysedFile& f, const DocumentOf<D>& doc, std::s
           "<td>{}</td><td>{}</td></tr>\n",
           esc(w.name), w.closed ? "closed" : "open", w.curves.size(), n.joints, n.knots, n.seams,
           worst ? level_class(g) : "", worst ? level_name(g) : std::string("&#8211;"),
-          worst ? fmt::format("#{} {}", rank[*worst], esc(place_name(a, a.places[*worst])))
+          worst ? fmt::format("#{} {}", rank[*worst], esc(page_place_name(a, a.places[*worst])))
                 : std::string(),
           level_chips(n));
     }

@@ -1,8 +1,5 @@
-// The joint table of `castel analyze` (its text format, plugins/cli/src/command_analyze.cpp):
-// a summary line, the tolerances, one line per place worst first with its measured values,
-// then one line per wire. The CLI keeps its formatting private, so it is written again here
-// in the same columns; sharing it (a continuity_text.cpp in plugins/cli) would keep the two
-// from drifting.
+// The joint table of `castel analyze` (its text format, plugins/cli/src/continuity_text.hpp)
+// for what DRAW analysed, and a one-line summary of its worst place.
 #pragma once
 
 #include <cstddef>
