@@ -192,7 +192,10 @@ bool polynomial_hodograph_misses_origin(std::span<const Vec<D + 1>> h) {
     if (q[w] != h[0][w]) return false;
   for (std::size_t k = 0; k < w; ++k) {
     double lo = h[1][k] - h[0][k], hi = lo;
-    for (std::size_t i = 1; i + 1 < h.size(); ++i) lo = std::min(lo, h[i + 1][k] - h[i][k]), hi = std::max(hi, h[i + 1][k] - h[i][k]);
+    for (std::size_t i = 1; i + 1 < h.size(); ++i) {
+      const double d = h[i + 1][k] - h[i][k];
+      lo = std::min(lo, d), hi = std::max(hi, d);
+    }
     if (lo > 0 || hi < 0) return true;
   }
   return false;
