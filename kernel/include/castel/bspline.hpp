@@ -52,6 +52,8 @@ class BSpline {
   /// kept (extend) or wrapped into the period (a periodic curve with extend); error throws.
   double parameter(double t, Extrapolation policy) const;
 
+  /// The point at t, as derivatives(t, 0); at a knot of multiplicity >= degree, the pole the
+  /// curve passes through there, exactly.
   Vec<D> evaluate(double t, Extrapolation policy = Extrapolation::error,
                   Side side = Side::right) const;
 
