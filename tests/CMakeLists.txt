@@ -38,7 +38,7 @@ foreach(src ${CASTEL_TEST_SOURCES})
   if(name MATCHES "^test_occt_" AND NOT TARGET castel_occt)
     continue()  # CASTEL_WITH_OCCT is off
   endif()
-  if((name STREQUAL "test_cli" OR name STREQUAL "test_html_report") AND NOT TARGET castel)
+  if((name STREQUAL "test_cli" OR name STREQUAL "test_html_report" OR name STREQUAL "test_bad_inputs") AND NOT TARGET castel)
     continue()  # CASTEL_BUILD_CLI is off
   endif()
   if(name STREQUAL "test_draw" AND NOT TARGET castel_draw)
@@ -117,6 +117,15 @@ if(TARGET castel AND TARGET test_cli)
     target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_VERIFY=0)
   endif()
   add_dependencies(test_cli castel)
+endif()
+
+# The bad-input corpus (tests/bad_inputs) runs the castel binary too, as test_cli does.
+if(TARGET castel AND TARGET test_bad_inputs)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs_tmp)
+  target_compile_definitions(test_bad_inputs PRIVATE CASTEL_CLI="$<TARGET_FILE:castel>"
+                             CASTEL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/bad_inputs_tmp"
+                             CASTEL_TEST_WITH_OCCT=$<BOOL:$<TARGET_EXISTS:castel_occt>>)
+  add_dependencies(test_bad_inputs castel)
 endif()
 
 # find_package(castel) from an installed tree, as another project would use it.

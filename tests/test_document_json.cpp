@@ -94,7 +94,7 @@ BOOST_AUTO_TEST_CASE(bad_documents_say_what_and_where) {
   BOOST_TEST(error_of(doc_with(R"({"kind": "bezier", "poles": [[0, 0], [1, 1]], "weights": [1, 0]})")) ==
              "doc.json: curves[0].weights[1] = 0 must be finite and > 0");
   BOOST_TEST(error_of(doc_with(R"({"kind": "bezier", "poles": [[0, 0], [1, 1e999]]})")) ==
-             "doc.json: malformed JSON: number overflow parsing '1e999'");
+             "doc.json: malformed JSON: number overflow parsing '1e999' at line 1, column 67");
   BOOST_TEST(error_of(doc_with(R"({"kind": "bezier", "poles": [[0, 0], [1, null]]})")) ==
              "doc.json: curves[0].poles[1][1] must be a number, got null");
   BOOST_TEST(error_of(doc_with(R"({"kind": "bezier", "poles": [[0, 0], [1, 1]]}, {"kind": "polyline", "points": [[0, 0, 0], [1, 1, 1]]})")) ==

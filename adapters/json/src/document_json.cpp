@@ -434,6 +434,21 @@ json write_root(const DocumentOf<D>& doc) {
   return root;
 }
 
+// A number that overflows a double (out_of_range.406, "number overflow parsing '1e999'")
+// comes without a place: find the quoted token in the text and give its line and column.
+std::string place_of_quoted_token(const std::string& text, const std::string& what) {
+  if (what.find(" line ") != std::string::npos) return "";
+  const auto open = what.find('\'');
+  const auto close = open == std::string::npos ? open : what.find('\'', open + 1);
+  if (close == std::string::npos || close == open + 1) return "";
+  const auto at = text.find(what.substr(open + 1, close - open - 1));
+  if (at == std::string::npos) return "";
+  const auto line_start = text.rfind('\n', at);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const auto column = line_start == std::string::npos ? at + 1 : at - line_start;
+  return " at line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 }  // namespace
 
 Document read_document(const std::string& text, const std::string& source) {
@@ -444,7 +459,8 @@ Document read_document(const std::string& text, const std::string& source) {
     // nlohmann's message names the byte, line and column; drop its "[json.exception...]" tag.
     std::string what = e.what();
     const auto tag_end = what.find("] ");
-    throw Error(source + ": malformed JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+    if (tag_end != std::string::npos) what = what.substr(tag_end + 2);
+    throw Error(source + ": malformed JSON: " + what + place_of_quoted_token(text, what));
   }
   try {
     return read_root(root);
