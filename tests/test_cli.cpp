@@ -16,6 +16,7 @@
 #if CASTEL_TEST_WITH_OCCT
 #include "support_files.hpp"
 #include "support_occt.hpp"
+#include "support_process.hpp"
 #endif
 
 // Runs the castel binary the way a user does and checks what it prints and its exit code.
@@ -29,15 +30,10 @@ struct Run {
 Run cli(const std::string& args) {
   const std::string err_file = std::string(CASTEL_TEST_TMP) + "/stderr.txt";
   const std::string cmd = std::string(CASTEL_CLI) + " " + args + " 2>" + err_file;
-  Run r{-1, "", ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  BOOST_REQUIRE(p != nullptr);
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  BOOST_REQUIRE(WIFEXITED(status));  // never dies of a signal
-  r.code = WEXITSTATUS(status);
+  const castel::test::ShellRun shell = castel::test::run_shell(cmd);
+  BOOST_REQUIRE(shell.opened);
+  BOOST_REQUIRE(WIFEXITED(shell.status));  // never dies of a signal
+  Run r{WEXITSTATUS(shell.status), shell.out, ""};
   std::ifstream e(err_file);
   r.err.assign(std::istreambuf_iterator<char>(e), {});
   return r;

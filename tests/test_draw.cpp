@@ -20,6 +20,7 @@
 #include "castel/tessellation.hpp"
 #include "document_continuity.hpp"
 #include "support_files.hpp"
+#include "support_process.hpp"
 
 // Runs OCCT's DRAW Test Harness in batch mode (no display) through the build's castel-draw
 // launcher, which points pload at the plugin, and checks what castel's commands print
@@ -35,15 +36,10 @@ Run draw(const std::string& name, const std::string& script) {
   const std::string path = std::string(CASTEL_TEST_TMP) + "/" + name + ".tcl";
   std::ofstream(path) << script << "\nexit\n";
   const std::string cmd = std::string(CASTEL_DRAW_LAUNCHER) + " -b -f " + path + " 2>&1";
-  Run r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  BOOST_REQUIRE(p != nullptr);
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  BOOST_REQUIRE(WIFEXITED(status));  // DRAW never dies of a signal
-  r.code = WEXITSTATUS(status);
+  const castel::test::ShellRun shell = castel::test::run_shell(cmd);
+  BOOST_REQUIRE(shell.opened);
+  BOOST_REQUIRE(WIFEXITED(shell.status));  // DRAW never dies of a signal
+  Run r{WEXITSTATUS(shell.status), shell.out};
   BOOST_TEST_MESSAGE(name << ":\n" << r.out);
   return r;
 }
