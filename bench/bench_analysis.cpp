@@ -31,6 +31,7 @@
 #include "castel/error.hpp"
 #include "castel/occt/model.hpp"
 #include "real_files.hpp"
+#include "run_reporter.hpp"
 
 namespace {
 
@@ -188,33 +189,22 @@ void bench_part(benchmark::State& state, const fs::path& path) {
 // CPU seconds per iteration of every benchmark run so far, by its name ("occt_read/x.stp").
 std::map<std::string, double> seconds;
 
-double per_iteration(const benchmark::BenchmarkReporter::Run& r) {
-  return r.iterations > 0 ? r.cpu_accumulated_time / static_cast<double>(r.iterations) : 0;
-}
-
 // The console output with each analysis row's ratios to the readings of the same file, and
 // the summary at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : ConsoleReporter(OO_None) {}  // counters inline, plain text for logs
-
-  void ReportRuns(const std::vector<Run>& runs) override {
-    std::vector<Run> out = runs;
-    for (auto& r : out) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
-      const std::string name = r.run_name.function_name;  // without "/min_time:..."
-      seconds[name] = per_iteration(r);
-      const auto slash = name.find('/');
-      const std::string kind = name.substr(0, slash), file = name.substr(slash + 1);
-      if (kind.rfind("castel_", 0) != 0 || kind == "castel_read_model") continue;
-      if (const auto a = seconds.find("occt_read/" + file); a != seconds.end() && a->second > 0)
-        r.counters["of_occt_read"] = per_iteration(r) / a->second;
-      if (const auto c = seconds.find("castel_read_model/" + file); c != seconds.end() && c->second > 0)
-        r.counters["of_read_model"] = per_iteration(r) / c->second;
-    }
-    ConsoleReporter::ReportRuns(out);
+class RatioReporter : public castel::bench::RunReporter {
+ protected:
+  void on_run(Run& r, const std::string& name, double s) override {
+    seconds[name] = s;
+    const auto slash = name.find('/');
+    const std::string kind = name.substr(0, slash), file = name.substr(slash + 1);
+    if (kind.rfind("castel_", 0) != 0 || kind == "castel_read_model") return;
+    if (const auto a = seconds.find("occt_read/" + file); a != seconds.end() && a->second > 0)
+      r.counters["of_occt_read"] = s / a->second;
+    if (const auto c = seconds.find("castel_read_model/" + file); c != seconds.end() && c->second > 0)
+      r.counters["of_read_model"] = s / c->second;
   }
 
+ public:
   void Finalize() override {
     ConsoleReporter::Finalize();
     std::printf("\n%-30s %11s %11s %11s %8s %8s | %6s %6s %6s\n", "file (CPU ms per read)", "occt_read",

@@ -31,6 +31,7 @@
 #include "castel/bspline.hpp"
 #include "castel/occt/bezier_conversion.hpp"
 #include "castel/occt/bspline_conversion.hpp"
+#include "run_reporter.hpp"
 
 namespace {
 
@@ -242,24 +243,16 @@ void check_agreement(const Case& c, const std::vector<double>& t, int order, con
 }
 
 // castel rows get their speed-up over OCCT's rows of the same case from the same run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : ConsoleReporter(OO_None) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    std::vector<Run> out = runs;
-    for (auto& r : out) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
-      const std::string name = r.run_name.function_name;
-      const double s = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-      seconds_[name] = s;
-      const auto slash = name.rfind('/');
-      const std::string prefix = name.substr(0, slash), library = name.substr(slash + 1);
-      if (library.rfind("castel", 0) != 0 || !(s > 0)) continue;
-      if (const auto g = seconds_.find(prefix + "/occt_geom"); g != seconds_.end()) r.counters["x_geom"] = g->second / s;
-      if (const auto a = seconds_.find(prefix + "/occt_adaptor"); a != seconds_.end()) r.counters["x_adaptor"] = a->second / s;
-      if (const auto f = seconds_.find(prefix + "/store_floor"); f != seconds_.end()) r.counters["x_floor"] = f->second / s;
-    }
-    ConsoleReporter::ReportRuns(out);
+class RatioReporter : public castel::bench::RunReporter {
+ protected:
+  void on_run(Run& r, const std::string& name, double s) override {
+    seconds_[name] = s;
+    const auto slash = name.rfind('/');
+    const std::string prefix = name.substr(0, slash), library = name.substr(slash + 1);
+    if (library.rfind("castel", 0) != 0 || !(s > 0)) return;
+    if (const auto g = seconds_.find(prefix + "/occt_geom"); g != seconds_.end()) r.counters["x_geom"] = g->second / s;
+    if (const auto a = seconds_.find(prefix + "/occt_adaptor"); a != seconds_.end()) r.counters["x_adaptor"] = a->second / s;
+    if (const auto f = seconds_.find(prefix + "/store_floor"); f != seconds_.end()) r.counters["x_floor"] = f->second / s;
   }
 
  private:

@@ -34,6 +34,7 @@
 #include "castel/occt/bspline_conversion.hpp"
 #include "castel/occt/model.hpp"
 #include "real_files.hpp"
+#include "run_reporter.hpp"
 #include "castel/tessellation.hpp"
 
 namespace {
@@ -116,29 +117,21 @@ struct Measured {
 std::map<std::string, Measured> measured;
 
 // The console output with the per-edge times and the castel rows' ratios, and the summary.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : ConsoleReporter(OO_None) {}
-
-  void ReportRuns(const std::vector<Run>& runs) override {
-    std::vector<Run> out = runs;
-    for (auto& r : out) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
-      const std::string name = r.run_name.function_name;
-      const double s = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-      measured[name] = {s, r.counters["points"].value, r.counters["failed"].value};
-      r.counters["us_per_edge"] = 1e6 * s / std::max(1.0, static_cast<double>(r.counters["edges"].value));
-      const auto slash = name.find('/');
-      if (name.substr(0, slash) != "castel" || !(s > 0)) continue;
-      const std::string tol = name.substr(slash + 1);
-      if (const auto t = measured.find("occt_tangential/" + tol); t != measured.end())
-        r.counters["x_tangential"] = t->second.seconds / s;
-      if (const auto q = measured.find("occt_quasi_uniform/" + tol); q != measured.end())
-        r.counters["x_quasi_uniform"] = q->second.seconds / s;
-    }
-    ConsoleReporter::ReportRuns(out);
+class RatioReporter : public castel::bench::RunReporter {
+ protected:
+  void on_run(Run& r, const std::string& name, double s) override {
+    measured[name] = {s, r.counters["points"].value, r.counters["failed"].value};
+    r.counters["us_per_edge"] = 1e6 * s / std::max(1.0, static_cast<double>(r.counters["edges"].value));
+    const auto slash = name.find('/');
+    if (name.substr(0, slash) != "castel" || !(s > 0)) return;
+    const std::string tol = name.substr(slash + 1);
+    if (const auto t = measured.find("occt_tangential/" + tol); t != measured.end())
+      r.counters["x_tangential"] = t->second.seconds / s;
+    if (const auto q = measured.find("occt_quasi_uniform/" + tol); q != measured.end())
+      r.counters["x_quasi_uniform"] = q->second.seconds / s;
   }
 
+ public:
   void Finalize() override {
     ConsoleReporter::Finalize();
     const double n = static_cast<double>(edges().size());
