@@ -59,17 +59,21 @@ foreach(src ${CASTEL_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
 endforeach()
 
+# Links a test to the OCCT adapter where it is built, and says which in
+# CASTEL_TEST_WITH_OCCT (1 or 0).
+function(castel_test_with_occt target)
+  if(TARGET castel_occt)
+    target_link_libraries(${target} PRIVATE castel::occt)
+  endif()
+  target_compile_definitions(${target} PRIVATE CASTEL_TEST_WITH_OCCT=$<BOOL:$<TARGET_EXISTS:castel_occt>>)
+endfunction()
+
 # The bundled sample's test rebuilds it with the command-line tool's generator and reads its
 # STEP and IGES files where the OCCT adapter is built.
 if(TARGET test_samples)
   target_sources(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/carbody_sample.cpp)
   target_include_directories(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
-  if(TARGET castel_occt)
-    target_link_libraries(test_samples PRIVATE castel::occt)
-    target_compile_definitions(test_samples PRIVATE CASTEL_TEST_WITH_OCCT=1)
-  else()
-    target_compile_definitions(test_samples PRIVATE CASTEL_TEST_WITH_OCCT=0)
-  endif()
+  castel_test_with_occt(test_samples)
 endif()
 
 # The HTML report's test builds the page with the command-line tool's sources.
@@ -105,12 +109,7 @@ if(TARGET castel AND TARGET test_cli)
                              CASTEL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_tmp")
   # With the OCCT adapter, the tests read STEP, IGES and BREP files and explore them with
   # OCCT itself to check what castel prints.
-  if(TARGET castel_occt)
-    target_link_libraries(test_cli PRIVATE castel::occt)
-    target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_OCCT=1)
-  else()
-    target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_OCCT=0)
-  endif()
+  castel_test_with_occt(test_cli)
   if(TARGET castel_occt AND TARGET castel_cgal)  # castel verify is built
     target_compile_definitions(test_cli PRIVATE CASTEL_TEST_WITH_VERIFY=1)
   else()
