@@ -29,6 +29,15 @@ endif()
 option(CASTEL_BUILD_DRAW "Build the OCCT DRAW plugin (needs the OCCT adapter, DRAWEXE and the Draw headers)"
        ${_castel_draw_default})
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything castel builds (the tests'
+# second build in scripts/test). OCCT, CGAL and Boost stay uninstrumented; -O1 and line
+# tables keep the build and the stack traces affordable. Any UB report fails the test.
+option(CASTEL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(CASTEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for project code only; third-party headers come in as SYSTEM.
 add_library(castel_warnings INTERFACE)
 target_compile_options(castel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

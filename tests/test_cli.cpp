@@ -1296,6 +1296,54 @@ BOOST_AUTO_TEST_CASE(analyze_batch_kills_a_hanging_reader) {
   BOOST_TEST(errno == ESRCH);
 }
 
+#if CASTEL_TEST_WITH_OCCT
+// A single STEP, IGES or BREP file is read in a child process too, by every command, so that
+// a crash of OCCT's reader is that file's error: one line, exit 2 (CASTEL_TEST_CHILD_ABORT
+// makes the reading child abort).
+BOOST_AUTO_TEST_CASE(single_files_survive_a_crashing_reader) {
+  const std::string stp = samples_dir + "carbody.stp", out = std::string(CASTEL_TEST_TMP) + "/crashed.json";
+  const std::string line = "castel: error: " + stp +
+                           ": OCCT's reader died of signal 6 (SIGABRT) reading it; check that the file is whole "
+                           "and of the kind its extension says\n";
+  for (const std::string& command : {"info " + stp, "analyze " + stp, "tessellate " + stp + " --tol 0.1",
+                                     "convert " + stp + " " + out, "eval " + stp + " --curve 0 --at 0"}) {
+    const Run r = cli_with(command, "CASTEL_TEST_CHILD_ABORT", "1");
+    BOOST_TEST(r.code == 2, command);
+    BOOST_TEST(r.err == line, command);
+    BOOST_TEST(r.out.empty(), command);
+  }
+}
+
+// A single file's reader that outlives analyze's --timeout is killed and waited for.
+BOOST_AUTO_TEST_CASE(a_single_hanging_reader_is_killed) {
+  const std::string stp = samples_dir + "carbody.stp";
+  const Run r = cli_with("analyze --timeout 1 " + stp, "CASTEL_TEST_CHILD_HANG", "1");
+  BOOST_TEST(r.code == 2);
+  const std::string said = "castel: test: child ";
+  BOOST_TEST_REQUIRE(r.err.rfind(said, 0) == 0u, r.err);
+  const pid_t pid = static_cast<pid_t>(std::stol(r.err.substr(said.size())));
+  BOOST_TEST(r.err.find("castel: error: " + stp + ": OCCT's reader gave no answer after 1 s and was killed; raise "
+                        "--timeout, or check that the file is whole\n") != std::string::npos,
+             r.err);
+  BOOST_TEST(::kill(pid, 0) == -1);
+  BOOST_TEST(errno == ESRCH);
+}
+
+// What the reading child hands back is the model OCCT read, bit for bit: the document
+// convert writes equals the one read in this process.
+BOOST_AUTO_TEST_CASE(the_reading_child_hands_back_every_bit) {
+  for (const std::string& file : {samples_dir + "carbody.stp", samples_dir + "carbody.igs"}) {
+    const std::string out = std::string(CASTEL_TEST_TMP) + "/through_child.json";
+    const Run r = cli("convert " + file + " " + out);
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    const std::string here = castel::json::write_document(castel::occt::to_document(castel::occt::read_model(file)));
+    std::ifstream in(out);
+    const std::string there((std::istreambuf_iterator<char>(in)), {});
+    BOOST_TEST(there == here, file);
+  }
+}
+#endif
+
 namespace {
 
 #if !CASTEL_TEST_WITH_VERIFY

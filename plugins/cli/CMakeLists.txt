@@ -8,7 +8,7 @@ find_package(TBB REQUIRED)  # batch runs of analyze (Debian's libtbb-dev)
 
 file(GLOB CASTEL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT TARGET castel_occt)
-  list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "model_input\\.cpp$")
+  list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "(model_input|model_json|command_read_model)\\.cpp$")
 endif()
 if(NOT (TARGET castel_occt AND TARGET castel_cgal))
   list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "command_verify\\.cpp$")

@@ -12,8 +12,13 @@
 #include <chrono>
 #include <optional>
 #include <thread>
+#include <sys/resource.h>
+
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <iostream>
 
 #include "castel/error.hpp"
 
@@ -103,12 +108,12 @@ pid_t wait_for(pid_t pid, int& status, int flags) {
 
 }  // namespace
 
-ChildOutcome run_self(const std::vector<std::string>& arguments, double timeout_seconds) {
+ChildOutcome run_self(const std::vector<std::string>& arguments, double timeout_seconds, bool pass_stderr) {
   Pipe out, err;
   SpawnActions a;
   posix_spawn_file_actions_addopen(&a.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&a.actions, out.write, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&a.actions, err.write, STDERR_FILENO);
+  if (!pass_stderr) posix_spawn_file_actions_adddup2(&a.actions, err.write, STDERR_FILENO);
   const std::string self = "/proc/self/exe";
   std::vector<char*> argv{const_cast<char*>("castel")};
   for (const auto& s : arguments) argv.push_back(const_cast<char*>(s.c_str()));
@@ -118,6 +123,7 @@ ChildOutcome run_self(const std::vector<std::string>& arguments, double timeout_
     throw Error(std::string("cannot start a child process (/proc/self/exe): ") + std::strerror(e));
   out.close_write();
   err.close_write();
+  if (pass_stderr) err.close_read();
   std::optional<Clock::time_point> deadline;
   if (timeout_seconds > 0)
     deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_seconds));
@@ -149,6 +155,31 @@ int reserve_stdout_for_result() {
   if (result < 0 || ::dup2(STDERR_FILENO, STDOUT_FILENO) < 0)
     throw Error(std::string("--child: cannot set up the result descriptor: ") + std::strerror(errno));
   return result;
+}
+
+void write_result(int fd, const std::string& text) {
+  for (std::size_t at = 0; at < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + at, text.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error("--child: cannot write the result");
+    at += static_cast<std::size_t>(n);
+  }
+}
+
+void run_test_hooks(const std::string& file) {
+  const auto hooked = [&](const char* name) {
+    const char* hook = std::getenv(name);
+    return hook && (std::string(hook) == "1" || std::filesystem::path(file).filename() == hook);
+  };
+  if (hooked("CASTEL_TEST_CHILD_ABORT")) {
+    const rlimit no_core{0, 0};
+    ::setrlimit(RLIMIT_CORE, &no_core);  // a test: no core file
+    std::abort();
+  }
+  if (hooked("CASTEL_TEST_CHILD_HANG")) {
+    std::cerr << "castel: test: child " << ::getpid() << " hangs" << std::endl;
+    for (;;) ::pause();
+  }
 }
 
 }  // namespace castel::cli

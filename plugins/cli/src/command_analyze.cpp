@@ -3,7 +3,6 @@
 // [--fail-on LEVEL] [--worst N] [--comb N] [--html OUT] [--jobs N] [--shard K/N] [--timeout SEC]: the
 // continuity at every wire joint, interior knot and seam (document_continuity.hpp), worst
 // first; a batch in parallel, each STEP/IGES/BREP file in a child process (batch_run.hpp).
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -225,15 +224,6 @@ nlohmann::json error_json(const FileResult& r) {
   return {{"file", r.file}, {"error", r.error.rfind(prefix, 0) == 0 ? r.error.substr(prefix.size()) : r.error}};
 }
 
-void write_all(int fd, const std::string& text) {
-  for (std::size_t at = 0; at < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + at, text.size() - at);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw Error("--child: cannot write the result");
-    at += static_cast<std::size_t>(n);
-  }
-}
-
 }  // namespace
 
 Action add_analyze(CLI::App& app) {
@@ -278,15 +268,13 @@ Action add_analyze(CLI::App& app) {
   sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
   sub->add_option("--timeout", o->timeout,
-                  "seconds a STEP, IGES or BREP file of a batch may take (default 600; 0: no limit); a reader "
+                  "seconds the reading of a STEP, IGES or BREP file may take (default 600; 0: no limit); a reader "
                   "still running then is killed and that file reported")
       ->check(positive_number("--timeout 60", true));
   sub->add_option("--shard", o->shard,
                   "K/N: analyse shard K of N (1 <= K <= N): of the sorted, de-duplicated files, those whose index i "
                   "(from 0) has i % N == K - 1; the N shards together take every file once");
-  // For the batch run's children; CASTEL_TEST_CHILD_ABORT=1 (or =a file's base name), a test
-  // hook, makes such a child abort as a crashing reader would, and CASTEL_TEST_CHILD_HANG
-  // makes it hang (it says its pid on stderr and sleeps) as a reader in an endless loop would.
+  // For the batch run's children (with the tests' hooks of run_test_hooks).
   sub->add_flag("--child", o->child, "analyse one FILE for a batch run, in a child process")->group("");
   sub->footer(
       "Examples:\n"
@@ -307,6 +295,7 @@ Action add_analyze(CLI::App& app) {
     if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/carbody.json");
     if (o->shard) files = take_shard(std::move(files), parse_shard(*o->shard));
     if (o->child && files.size() != 1) throw Error("--child: a child analyses exactly one FILE");
+    o->input.timeout = o->timeout;  // a single file's reading child, and the --html page's
     const int required = o->fail_on.empty() ? -1 : o->fail_on[1] - '0';
     // One file read and measured in this process (for its result, and for the --html page).
     const auto measure = [&](const std::string& f) {
@@ -375,21 +364,10 @@ Action add_analyze(CLI::App& app) {
     };
     if (o->child) {
       const int result_fd = reserve_stdout_for_result();
-      const auto hooked = [&](const char* name) {
-        const char* hook = std::getenv(name);
-        return hook && (std::string(hook) == "1" || std::filesystem::path(files[0]).filename() == hook);
-      };
-      if (hooked("CASTEL_TEST_CHILD_ABORT")) {
-        const rlimit no_core{0, 0};
-        ::setrlimit(RLIMIT_CORE, &no_core);  // a test: no core file
-        std::abort();
-      }
-      if (hooked("CASTEL_TEST_CHILD_HANG")) {
-        std::cerr << "castel: test: child " << ::getpid() << " hangs" << std::endl;
-        for (;;) ::pause();
-      }
+      run_test_hooks(files[0]);
+      o->input.isolate_reader = false;  // this is the child
       const FileResult r = analyse_here(files[0]);
-      write_all(result_fd, o->format == "text" ? r.text : r.json.dump() + "\n");
+      write_result(result_fd, o->format == "text" ? r.text : r.json.dump() + "\n");
       return r.below_fail_on ? 1 : 0;
     }
     // A single file is analysed here; in a batch, STEP, IGES and BREP files in children. A

@@ -16,6 +16,9 @@ Action add_fit(CLI::App& app);
 Action add_analyze(CLI::App& app);
 Action add_tessellate(CLI::App& app);
 Action add_sample(CLI::App& app);
+#if CASTEL_CLI_WITH_OCCT
+Action add_read_model(CLI::App& app);  // hidden: the child that reads STEP, IGES and BREP files
+#endif
 #if CASTEL_CLI_WITH_VERIFY
 Action add_verify(CLI::App& app);  // needs the OCCT and CGAL adapters
 #endif

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   std::map<const CLI::App*, castel::cli::Action> actions;
   for (auto add : {castel::cli::add_info, castel::cli::add_eval, castel::cli::add_convert, castel::cli::add_fit,
                     castel::cli::add_analyze, castel::cli::add_tessellate, castel::cli::add_sample
+#if CASTEL_CLI_WITH_OCCT
+                    , castel::cli::add_read_model
+#endif
 #if CASTEL_CLI_WITH_VERIFY
                     , castel::cli::add_verify
 #endif
@@ -61,7 +64,8 @@ int main(int argc, char** argv) {
     // A word where the subcommand goes that names none: say so, and which there are.
     if (sub == nullptr && argc > 1 && argv[1][0] != '-') {
       std::string names;
-      for (const CLI::App* s : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + s->get_name();
+      for (const CLI::App* s : app.get_subcommands({}))
+        if (!s->get_group().empty()) names += (names.empty() ? "" : ", ") + s->get_name();  // "": hidden
       const std::string word = argv[1];
       std::cerr << "castel: error: '" << word << "' is not a castel command"
                 << (word == "verify" ? " in this build (verify needs CASTEL_WITH_OCCT and CASTEL_WITH_CGAL)" : "")
