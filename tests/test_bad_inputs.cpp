@@ -85,7 +85,9 @@ const Case json_cases[] = {
     {"decreasing_knots.json", "curves[0].knots must be non-decreasing: knots[5] = 0.3 < knots[4] = 0.7"},
     {"zero_weight.json", "curves[0].weights[1] = 0 must be finite and > 0"},
     {"negative_weight.json", "curves[0].weights[1] = -0.5 must be finite and > 0"},
-    {"degree_zero.json", "curves[0].degree = 0 must lie in [1, 1000]"},
+    {"degree_zero.json", "curves[0].degree = 0 must lie in [1, 25], castel's largest degree (OCCT's too)"},
+    {"degree_26.json", "curves[0].degree = 26 must lie in [1, 25], castel's largest degree (OCCT's too)"},
+    {"bezier_degree_26.json", "curves[0].degree = 26 exceeds castel's largest degree, 25 (OCCT's too)"},
     {"empty_poles.json", "curves[0].poles: at least 2 are needed, got 0"},
     {"array_document.json", "the document must be a JSON object, got an array"},
     {"empty.json", "malformed JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input"},
@@ -95,7 +97,8 @@ const Case json_cases[] = {
 const Case exchange_cases[] = {
     {"random_bytes.stp", "OCCT cannot read it as STEP"},
     {"truncated.stp", "OCCT cannot read it as STEP; OCCT: ERR StepFile : Undefined Parsing: Line 62: Incorrect syntax: unexpected end of file"},
-    {"truncated.igs", "the file holds no shape that OCCT can transfer"},
+    {"truncated.igs", "the file is cut short: its last line is not IGES's terminate (T) line, and OCCT found no shape "
+                      "in what is there; check that the file is whole"},
 };
 #else
 const Case exchange_cases[] = {
@@ -120,6 +123,25 @@ BOOST_AUTO_TEST_CASE(directory_and_missing_file) {
   std::filesystem::create_directories(dir);
   refused(dir, "a directory");
   refused(std::string(CASTEL_TEST_TMP) + "/missing.json", "no such file");
+}
+
+// Files over castel's size limits are refused before they are read: sparse files of one
+// MiB more than each limit (no disk is used).
+BOOST_AUTO_TEST_CASE(files_over_the_size_limits) {
+  const auto sparse = [](const std::string& name, std::uintmax_t bytes) {
+    const std::string path = std::string(CASTEL_TEST_TMP) + "/" + name;
+    std::ofstream(path, std::ios::binary) << "{";
+    std::filesystem::resize_file(path, bytes);
+    return path;
+  };
+  const std::string json = sparse("huge.json", (std::uintmax_t{256} << 20) + (1u << 20));
+  refused(json, "257 MB is more than castel reads as a curve document (256 MB)");
+  std::filesystem::remove(json);
+#if CASTEL_TEST_WITH_OCCT
+  const std::string stp = sparse("huge.stp", (std::uintmax_t{1} << 30) + (1u << 20));
+  refused(stp, "1025 MB is more than castel reads (1024 MB): OCCT needs several times a file's size in memory");
+  std::filesystem::remove(stp);
+#endif
 }
 
 // Root reads a file whatever its mode, so the case is skipped when the tests run as root.

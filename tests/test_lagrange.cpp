@@ -429,14 +429,15 @@ BOOST_AUTO_TEST_CASE(degree_20_at_chebyshev_nodes_converts_well) {
 }
 
 BOOST_AUTO_TEST_CASE(high_degree_reports_its_error_honestly) {
-  // 41 equispaced nodes and random values: the Bernstein coefficients of such an
-  // interpolant are huge and cancel, so the conversion loses digits; it must say how many.
+  // 26 equispaced nodes (degree 25, castel's largest) and random values: the Bernstein
+  // coefficients of such an interpolant are huge and cancel, so the conversion loses
+  // digits; it must say how many.
   std::mt19937 rng(31337);
-  const auto x = equispaced(41, 0, 1);
+  const auto x = equispaced(26, 0, 1);
   const auto y = random_points<2>(rng, x.size(), -1, 1);
   const Lagrange<2> p(x, y);
   const auto converted = castel::to_bezier(p);
-  BOOST_TEST(converted.curve.degree() == 40);
+  BOOST_TEST(converted.curve.degree() == 25);
 
   // An independent measure on a finer grid (which contains the conversion's 801 points:
   // s / 800 == 5 s / 4000 in floating point) and at the nodes.
@@ -448,7 +449,7 @@ BOOST_AUTO_TEST_CASE(high_degree_reports_its_error_honestly) {
   for (std::size_t j = 0; j < x.size(); ++j)
     at_nodes = std::fmax(at_nodes, castel::distance(converted.curve.evaluate(x[j]), y[j]));
   measured = std::fmax(measured, at_nodes);
-  BOOST_TEST_MESSAGE("41 equispaced nodes: reported " << converted.max_sampled_error
+  BOOST_TEST_MESSAGE("26 equispaced nodes: reported " << converted.max_sampled_error
                                                       << ", measured " << measured << ", relative "
                                                       << converted.relative_error);
   BOOST_TEST(converted.max_node_error == at_nodes, boost::test_tools::tolerance(1e-12));
@@ -460,11 +461,15 @@ BOOST_AUTO_TEST_CASE(high_degree_reports_its_error_honestly) {
   BOOST_TEST_MESSAGE(converted.warning);
   if (converted.ill_conditioned) {
     BOOST_TEST(
-        converted.warning.find("degree-40 Lagrange interpolant to Bezier is ill-conditioned") !=
+        converted.warning.find("degree-25 Lagrange interpolant to Bezier is ill-conditioned") !=
             std::string::npos,
         converted.warning);
     BOOST_TEST(converted.warning.find("relative to the curve size") != std::string::npos);
   }
+  // Beyond degree 25 there is no Bézier to convert to.
+  const auto x41 = equispaced(41, 0, 1);
+  BOOST_TEST(castel::test::error_message([&] { castel::to_bezier(Lagrange<2>(x41, random_points<2>(rng, 41, -1, 1))); }) ==
+             "to_bezier: the interpolant of 41 nodes has degree 40, more than castel's largest degree, 25");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -9,6 +9,9 @@
 
 #include "castel/bezier.hpp"
 #include "castel/bspline.hpp"
+#include "castel/lagrange.hpp"
+#include "castel/limits.hpp"
+#include "castel/validation.hpp"
 #include "castel/tessellation.hpp"
 #include "support.hpp"
 
@@ -297,4 +300,25 @@ BOOST_AUTO_TEST_CASE(zero_length_curves) {
   const auto t3 = tessellate(rational, TessellationOptions(1e-3));
   BOOST_TEST(t3.points.size() == 2u);
   BOOST_TEST(t3.max_deviation <= 64 * eps * 3);
+}
+
+// castel's size limits (limits.hpp) are errors that name them, before any memory is taken.
+BOOST_AUTO_TEST_CASE(limits_are_enforced_with_clear_errors) {
+  using castel::test::error_message;
+  std::vector<double> knots(27, 0.0);
+  knots.resize(54, 1.0);
+  const std::vector<Vec<2>> poles26(26, Vec<2>{1, 2}), poles27(27, Vec<2>{1, 2});
+  BOOST_TEST(error_message([&] { BSpline<2>(25, std::vector<double>(knots.begin() + 1, knots.end() - 1), poles26); }) ==
+             "no castel::Error");  // degree 25 is allowed
+  BOOST_TEST(error_message([&] { BSpline<2>(26, knots, poles27); }) ==
+             "degree = 26 exceeds castel's largest degree, 25 (OCCT's too)");
+  BOOST_TEST(error_message([&] { Bezier<2>{poles27}; }) == "degree = 26 exceeds castel's largest degree, 25 (OCCT's too)");
+  BOOST_TEST(error_message([&] { Bezier<2>{poles26}; }) == "no castel::Error");
+  BOOST_TEST(error_message([] { check_pole_count(max_poles + 1); }) == "poles: 10000001 exceed castel's limit of 10000000 per curve");
+  BOOST_TEST(error_message([] { check_pole_count(max_poles); }) == "no castel::Error");
+  std::vector<double> nodes(max_lagrange_nodes + 1);
+  for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = static_cast<double>(i);
+  BOOST_TEST(error_message([&] { Lagrange<2>(nodes, std::vector<Vec<2>>(nodes.size(), Vec<2>{0, 0})); }) ==
+             "nodes: 10001 exceed castel's limit of 10000 for a Lagrange interpolant (its weights cost O(n^2)); "
+             "interpolate with a spline instead");
 }

@@ -262,12 +262,11 @@ BOOST_AUTO_TEST_CASE(degree_25_accepted_26_and_30_refused) {
   for (bool rational : {false, true}) {
     BOOST_TEST(occt::to_occt(line_of_degree<3>(25, rational))->Degree() == 25);
     BOOST_TEST(occt::to_occt(line_of_degree<2>(25, rational))->Degree() == 25);
-    BOOST_TEST(castel::test::error_message([&] { occt::to_occt(line_of_degree<3>(26, rational)); }) ==
-               "Bezier of degree 26 exceeds OCCT's maximum degree 25");
-    BOOST_TEST(castel::test::error_message([&] { occt::to_occt(line_of_degree<2>(26, rational)); }) ==
-               "Bezier of degree 26 exceeds OCCT's maximum degree 25");
-    BOOST_TEST(castel::test::error_message([&] { occt::to_occt(line_of_degree<3>(30, rational)); }) ==
-               "Bezier of degree 30 exceeds OCCT's maximum degree 25");
+    // castel's largest degree is OCCT's (limits.hpp): a degree-26 curve is never built.
+    BOOST_TEST(castel::test::error_message([&] { line_of_degree<3>(26, rational); }) ==
+               "degree = 26 exceeds castel's largest degree, 25 (OCCT's too)");
+    BOOST_TEST(castel::test::error_message([&] { line_of_degree<2>(30, rational); }) ==
+               "degree = 30 exceeds castel's largest degree, 25 (OCCT's too)");
   }
 }
 

@@ -147,11 +147,7 @@ BOOST_AUTO_TEST_CASE(high_degrees_agree_with_de_boor) {
 }
 
 BOOST_AUTO_TEST_CASE(what_occt_cannot_hold_is_refused) {
-  std::vector<double> knots(27, 0.0);
-  knots.resize(54, 1.0);
-  const BSpline<3> high(26, knots, std::vector<Vec3>(27));
-  BOOST_TEST(error_message([&] { occt::to_occt(high); }) ==
-             "curve: B-spline of degree 26 exceeds OCCT's maximum degree 25");
+  // A degree above OCCT's 25 is castel's limit too (limits.hpp): no such curve is built.
   const BSpline<2> broken(2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1}, std::vector<Vec2>(6));
   BOOST_TEST(error_message([&] { occt::to_occt(broken); }) ==
              "curve: knot 0.5 has multiplicity 3 = degree + 1 (a break), which one OCCT B-spline "

@@ -397,8 +397,28 @@ BOOST_AUTO_TEST_CASE(bad_files_say_what_is_wrong) {
   BOOST_TEST(read(cut).find("unexpected end of file") != std::string::npos, read(cut));
   const std::string hammer = slurp(occt_samples / "iges" / "hammer.iges");
   const std::string cut_iges = temp_file("cut.igs", hammer.substr(0, 20000));
-  BOOST_TEST(read(cut_iges) == cut_iges + ": OCCT transferred no shape from the file");
+  BOOST_TEST(read(cut_iges) == cut_iges + ": the file is cut short: its last line is not IGES's terminate (T) line, "
+                                          "and OCCT found no shape in what is there");
   fs::remove(cut_iges);
+  // Cut at a line, after 90% of its lines: OCCT still transfers 39 faces, and the model says
+  // the file is cut short. The whole file does not.
+  std::string head;
+  const auto lines = static_cast<std::size_t>(std::count(hammer.begin(), hammer.end(), '\n'));
+  for (std::size_t i = 0, at = 0; i < lines * 9 / 10; ++i) {
+    const std::size_t end = hammer.find('\n', at) + 1;
+    head += hammer.substr(at, end - at);
+    at = end;
+  }
+  const std::string cut90 = temp_file("cut90.igs", head);
+  const auto has_cut_note = [](const occt::Model& m) {
+    return std::any_of(m.warnings.begin(), m.warnings.end(),
+                       [](const std::string& w) { return w.find("the file is cut short") == 0; });
+  };
+  const occt::Model partial = occt::read_model(cut90);
+  BOOST_TEST(partial.faces == 39u);
+  BOOST_TEST(has_cut_note(partial));
+  BOOST_TEST(!has_cut_note(occt::read_model((occt_samples / "iges" / "hammer.iges").string())));
+  fs::remove(cut90);
   // Well-formed, but with nothing to transfer.
   const std::string nothing = temp_file("nothing.stp",
       "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('a','',(''),(''),'','','');\n"

@@ -402,12 +402,10 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_file_and_the_curve) {
   BOOST_TEST(msg.find("curves[1] 'side': poles[1][2] = -1.2345678901234568e-300 cannot be written exactly") != std::string::npos, msg);
   // BREP prints with 17 digits and has no such limit.
   BOOST_CHECK_NO_THROW(occt::write_file(temp_path("tiny.brep"), Document(tiny)));
-  // Degree 26 is above OCCT's maximum.
+  // Degree 26 is above OCCT's maximum, and castel's (limits.hpp): no such document is built.
   DocumentOf<2> high;
   BezierSource<2> b;
   for (int i = 0; i <= 26; ++i) b.poles.push_back({{double(i), double(i % 3)}});
-  high.curves.emplace_back("tall", b);
-  const std::string m26 = error_message([&] { occt::write_file("x.stp", Document(high)); });
-  BOOST_TEST(m26.find("x.stp: curves[0] 'tall': ") == 0u, m26);
-  BOOST_TEST(m26.find("exceeds OCCT's maximum degree 25") != std::string::npos, m26);
+  BOOST_TEST(error_message([&] { high.curves.emplace_back("tall", b); }) ==
+             "degree = 26 exceeds castel's largest degree, 25 (OCCT's too)");
 }

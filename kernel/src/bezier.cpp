@@ -42,6 +42,7 @@ template <int D>
 Bezier<D>::Bezier(std::vector<Vec<D>> poles, std::vector<double> weights)
     : poles_(std::move(poles)), weights_(std::move(weights)) {
   check_points(poles_, 2, "poles");
+  check_degree(degree());
   check_weights(weights_, poles_.size());
 }
 

@@ -92,6 +92,7 @@ BSpline<D>::BSpline(int degree, std::vector<double> knots, std::vector<Vec<D>> p
       weights_(std::move(weights)),
       periodic_(periodic) {
   check_degree(degree_);
+  check_pole_count(poles_.size());
   check_points(poles_, static_cast<std::size_t>(degree_) + 1, "poles");
   check_knots(degree_, knots_, poles_.size());
   check_weights(weights_, poles_.size());

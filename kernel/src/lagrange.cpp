@@ -8,6 +8,7 @@
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
+#include "castel/limits.hpp"
 #include "castel/validation.hpp"
 
 namespace castel {
@@ -101,6 +102,10 @@ template <int D>
 Lagrange<D>::Lagrange(std::vector<double> nodes, std::vector<Vec<D>> values)
     : nodes_(std::move(nodes)), values_(std::move(values)) {
   check_interpolation_data(nodes_, values_);
+  if (nodes_.size() > max_lagrange_nodes)
+    throw Error("nodes: " + std::to_string(nodes_.size()) + " exceed castel's limit of " +
+                std::to_string(max_lagrange_nodes) + " for a Lagrange interpolant (its weights cost O(n^2)); "
+                "interpolate with a spline instead");
   const auto [lo, hi] = std::minmax_element(nodes_.begin(), nodes_.end());
   first_ = *lo;
   last_ = *hi;
@@ -327,6 +332,9 @@ LagrangeToBezier<D> to_bezier(const Lagrange<D>& interpolant) {
   const double a = interpolant.domain().first, b = interpolant.domain().last;
   const std::vector<double>& x = interpolant.nodes();
   const std::vector<Vec<D>>& y = interpolant.values();
+  if (x.size() - 1 > static_cast<std::size_t>(max_degree))
+    throw Error("to_bezier: the interpolant of " + std::to_string(x.size()) + " nodes has degree " +
+                std::to_string(x.size() - 1) + ", more than castel's largest degree, " + std::to_string(max_degree));
   // The Newton form in Leja order: in increasing order its Horner scheme loses up to 7 more
   // digits at 41 Chebyshev nodes (measured 2e2 against 8e-6).
   std::vector<double> leja_x;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "castel/error.hpp"
+#include "castel/limits.hpp"
 #include "castel/format.hpp"
 
 namespace castel {
@@ -60,6 +61,15 @@ void check_open_polygon(const std::vector<Vec<D>>& points, const char* what) {
 
 void check_degree(int degree) {
   if (degree < 1) throw Error("degree = " + std::to_string(degree) + " must be >= 1");
+  if (degree > max_degree)
+    throw Error("degree = " + std::to_string(degree) + " exceeds castel's largest degree, " +
+                std::to_string(max_degree) + " (OCCT's too)");
+}
+
+void check_pole_count(std::size_t count, const char* what) {
+  if (count > max_poles)
+    throw Error(std::string(what) + ": " + std::to_string(count) + " exceed castel's limit of " +
+                std::to_string(max_poles) + " per curve");
 }
 
 void check_weights(const std::vector<double>& weights, std::size_t count) {

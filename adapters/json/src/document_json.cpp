@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
+#include "castel/limits.hpp"
 
 namespace castel::json {
 
@@ -185,7 +187,9 @@ CurveSource<D> read_source(const Reader& r, const json& c, const std::string& ki
     const json& dj = require(r, c, "degree");
     if (!dj.is_number_integer()) rd.fail(std::string("must be an integer, got ") + type_of(dj));
     const auto degree = dj.get<long long>();
-    if (degree < 1 || degree > 1000) rd.fail("= " + std::to_string(degree) + " must lie in [1, 1000]");
+    if (degree < 1 || degree > max_degree)
+      rd.fail("= " + std::to_string(degree) + " must lie in [1, " + std::to_string(max_degree) +
+              "], castel's largest degree (OCCT's too)");
     s.degree = static_cast<int>(degree);
     s.knots = r.at("knots").numbers(require(r, c, "knots"));
     s.poles = r.at("poles").points<D>(require(r, c, "poles"));
@@ -451,7 +455,14 @@ std::string place_of_quoted_token(const std::string& text, const std::string& wh
 
 }  // namespace
 
+void check_document_size(std::uintmax_t bytes, const std::string& source) {
+  if (bytes > max_document_bytes)
+    throw Error(source + ": " + std::to_string(bytes >> 20) + " MB is more than castel reads as a curve document (" +
+                std::to_string(max_document_bytes >> 20) + " MB)");
+}
+
 Document read_document(const std::string& text, const std::string& source) {
+  check_document_size(text.size(), source);
   json root;
   try {
     root = json::parse(text);
@@ -472,6 +483,8 @@ Document read_document(const std::string& text, const std::string& source) {
 Document read_document_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the file (missing, a directory, or unreadable)");
+  std::error_code ec;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec) check_document_size(size, path);
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(path + ": cannot read the file");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "castel/error.hpp"
+#include "castel/limits.hpp"
 #include "occt_guard.hpp"
 
 namespace castel::occt {
@@ -17,10 +18,8 @@ namespace {
 using detail::castel_weights;
 using detail::guarded;
 
-template <int D>
-void check_degree(const Bezier<D>& curve) {
-  detail::check_occt_degree(curve.degree(), max_bezier_degree, "Bezier");
-}
+// Every castel Bézier fits in OCCT's (limits.hpp): nothing to check at run time.
+static_assert(max_degree <= max_bezier_degree);
 
 template <int D>
 TColStd_Array1OfReal occt_weights(const Bezier<D>& curve) {
@@ -34,7 +33,6 @@ TColStd_Array1OfReal occt_weights(const Bezier<D>& curve) {
 template <int D>
 auto occt_curve(const Bezier<D>& curve) {
   using Curve = std::conditional_t<D == 3, Geom_BezierCurve, Geom2d_BezierCurve>;
-  check_degree(curve);
   return guarded(D == 3 ? "to_occt(Bezier<3>)" : "to_occt(Bezier<2>)", [&]() -> Handle(Curve) {
     const auto poles = detail::occt_poles(curve.poles(), curve.poles().size());
     if (!curve.is_rational()) return new Curve(poles);

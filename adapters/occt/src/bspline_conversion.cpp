@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "castel/error.hpp"
+#include "castel/limits.hpp"
 #include "castel/format.hpp"
 #include "occt_guard.hpp"
 
@@ -55,10 +56,8 @@ DistinctKnots distinct_knots(const BSpline<D>& c) {
   return k;
 }
 
-template <int D>
-void check_degree(const BSpline<D>& c) {
-  detail::check_occt_degree(c.degree(), max_bspline_degree, "curve: B-spline");
-}
+// Every castel B-spline fits in OCCT's (limits.hpp): nothing to check at run time.
+static_assert(max_degree <= max_bspline_degree);
 
 // The poles OCCT keeps: all, or the distinct ones of a periodic curve.
 template <int D>
@@ -127,7 +126,6 @@ BSpline<D> from_arrays(const Curve& c) {
 template <int D>
 auto occt_curve(const BSpline<D>& c) {
   using Curve = std::conditional_t<D == 3, Geom_BSplineCurve, Geom2d_BSplineCurve>;
-  check_degree(c);
   return guarded(D == 3 ? "to_occt(BSpline<3>)" : "to_occt(BSpline<2>)", [&]() -> Handle(Curve) {
     TColStd_Array1OfReal knots(1, 1), weights(1, 1);
     TColStd_Array1OfInteger mults(1, 1);

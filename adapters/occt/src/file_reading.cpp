@@ -37,6 +37,7 @@
 #include <XSControl_TransferReader.hxx>
 #include <XSControl_WorkSession.hxx>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -271,6 +272,23 @@ void read_step(const std::string& path, bool heal, const Message_ProgressRange& 
   collect_names(reader, step_name, step_segment_names, out);
 }
 
+// An IGES file ends with its terminate line: section letter T in column 73 (IGES 5.3, §2.2.4.6).
+// A file cut short has none; OCCT's reader does not say so.
+bool iges_terminated(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  if (!in || size <= 0) return false;
+  const std::streamoff tail = std::min<std::streamoff>(size, 1024);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(text.data(), tail);
+  const auto end = text.find_last_not_of(" \r\n\x1a");  // trailing blanks and a DOS end-of-file mark
+  if (end == std::string::npos) return false;
+  const auto newline = text.find_last_of('\n', end);
+  const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+  return end + 1 - start >= 73 && text[start + 72] == 'T';
+}
+
 void read_iges(const std::string& path, bool heal, const Message_ProgressRange& progress, ReadShape& out) {
   IGESControl_Reader reader;
   const StaticSetting sequence("read.iges.sequence", healing("IGES", "FromIGES", heal));
@@ -287,7 +305,17 @@ void read_iges(const std::string& path, bool heal, const Message_ProgressRange& 
     out.warnings.push_back("the file's unit flag " + std::to_string(global.UnitFlag()) +
                            " is not one castel knows: OCCT scaled it to mm");
   }
-  transfer(reader, path, progress, out);
+  const bool terminated = iges_terminated(path);
+  try {
+    transfer(reader, path, progress, out);
+  } catch (const Error& e) {
+    if (terminated) throw;
+    throw Error(path + ": the file is cut short: its last line is not IGES's terminate (T) line, and OCCT found no "
+                       "shape in what is there");
+  }
+  if (!terminated)
+    out.warnings.push_back("the file is cut short: its last line is not IGES's terminate (T) line, so entities may be "
+                           "missing");
   collect_names(reader, iges_name, no_segment_names, out);
   collect_written_curves(reader, out);
 }

@@ -43,7 +43,11 @@ void check_readable(const std::string& path) {
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a directory, not a file");
   if (!std::filesystem::is_regular_file(status)) throw Error(path + ": is not a regular file");
   if (!std::ifstream(path, std::ios::binary)) throw Error(path + ": cannot be opened for reading (permissions?)");
-  if (std::filesystem::file_size(path, ec) == 0) throw Error(path + ": is empty");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (size == 0) throw Error(path + ": is empty");
+  if (!ec && size > max_model_file_bytes)
+    throw Error(path + ": " + std::to_string(size >> 20) + " MB is more than castel reads (" +
+                std::to_string(max_model_file_bytes >> 20) + " MB): OCCT needs several times a file's size in memory");
 }
 
 // The edge's curve and its entry in the model, or why it has none.

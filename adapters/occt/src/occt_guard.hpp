@@ -43,14 +43,6 @@ auto guarded(const char* what, F&& f) -> decltype(f()) {
   }
 }
 
-// OCCT's Bezier and B-spline curves stop at degree 25 (MaxDegree()); `what` names the curve
-// in the message ("Bezier", "curve: B-spline").
-inline void check_occt_degree(int degree, int max_degree, const std::string& what) {
-  if (degree > max_degree)
-    throw Error(what + " of degree " + std::to_string(degree) + " exceeds OCCT's maximum degree " +
-                std::to_string(max_degree));
-}
-
 // OCCT reports no weights (nullptr) for a non-rational curve.
 inline std::vector<double> castel_weights(const TColStd_Array1OfReal* w) {
   std::vector<double> out;

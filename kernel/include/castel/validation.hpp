@@ -37,8 +37,11 @@ void check_points_for_degree(const std::vector<Vec<D>>& points, int degree, std:
 template <int D>
 void check_open_polygon(const std::vector<Vec<D>>& points, const char* what);
 
-/// A curve degree must be >= 1 (`degree = 0 must be >= 1`).
+/// A curve degree must lie in [1, max_degree] (limits.hpp): `degree = 0 must be >= 1`.
 void check_degree(int degree);
+
+/// At most max_poles (limits.hpp) poles, named `what` in the message.
+void check_pole_count(std::size_t count, const char* what = "poles");
 
 /// Checks weights: none (a polynomial curve), or one finite weight > 0 per pole.
 void check_weights(const std::vector<double>& weights, std::size_t pole_count);

@@ -3,11 +3,19 @@
 // round-trips bit for bit.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "castel/document.hpp"
 
 namespace castel::json {
+
+/// The largest curve document castel reads: 256 MiB of JSON (its parse tree takes several
+/// times that in memory; 10^6 3D poles take about 70 MB).
+inline constexpr std::uintmax_t max_document_bytes = std::uintmax_t{256} << 20;
+
+/// Throws castel::Error naming `source` when `bytes` exceeds max_document_bytes.
+void check_document_size(std::uintmax_t bytes, const std::string& source);
 
 /// Parses a document; `source` names it in messages (a file name). Throws castel::Error
 /// naming the problem and where it is (`roof.json: curves[2].poles[4][1] is NaN`).

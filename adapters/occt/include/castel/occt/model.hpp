@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -66,8 +67,13 @@ struct Model {
   std::size_t edges = 0;              // unique edges, skipped ones included
 };
 
-/// Reads a file. Throws castel::Error naming the file: missing, a directory, empty, not of
-/// its format, truncated, no shape, or OCCT failing (with OCCT's message where it has one).
+/// The largest STEP, IGES or BREP file read_model takes: 1 GiB (OCCT's reader needs several
+/// times a file's size in memory).
+inline constexpr std::uintmax_t max_model_file_bytes = std::uintmax_t{1} << 30;
+
+/// Reads a file. Throws castel::Error naming the file: missing, a directory, empty, larger
+/// than max_model_file_bytes, not of its format, truncated, no shape, or OCCT failing (with
+/// OCCT's message where it has one).
 Model read_model(const std::string& path, const ReadOptions& options = {});
 
 /// The model as a curve document: one "bspline" curve per model curve, named as in the file
