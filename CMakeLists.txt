@@ -34,7 +34,10 @@ option(CASTEL_BUILD_DRAW "Build the OCCT DRAW plugin (needs the OCCT adapter, DR
 # tables keep the build and the stack traces affordable. Any UB report fails the test.
 option(CASTEL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(CASTEL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  # GCC 12 warns of uninitialized reads inside std::function and std::regex under the
+  # sanitizers' instrumentation, falsely; the normal build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
