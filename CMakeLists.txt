@@ -17,6 +17,7 @@ option(CASTEL_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
 option(CASTEL_WITH_CGAL "Build the CGAL exact-reference adapter" ON)
 option(CASTEL_WITH_OCCT "Build the OpenCASCADE adapter" ON)
 option(CASTEL_BUILD_BENCH "Build the benchmarks (needs the OCCT adapter)" ON)
+option(CASTEL_BUILD_FUZZ "Build the libFuzzer targets (clang, its own build directory: scripts/fuzz)" OFF)
 # The DRAW plugin (plugins/draw): on by default where OCCT's Test Harness is installed
 # (Debian's occt-draw names DRAWEXE occt-draw-7.6; libocct-draw-dev has the headers).
 find_program(CASTEL_DRAWEXE NAMES DRAWEXE occt-draw-7.6 occt-draw DOC "OCCT's DRAW Test Harness")
@@ -57,6 +58,10 @@ endif()
 if(CASTEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets' corpus replays (ctest fuzz_replay_*) with tests; libFuzzer targets with CASTEL_BUILD_FUZZ.
+if(CASTEL_BUILD_TESTS OR CASTEL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # find_package(castel) for other projects: castel::kernel, castel::json, castel::occt, castel::cgal.

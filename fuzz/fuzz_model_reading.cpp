@@ -1,0 +1,59 @@
+// Fuzz target: the STEP and IGES reading path. The bytes after the first go to a temporary
+// file named .stp (first byte even) or .igs (odd), which castel::occt::read_model reads and
+// to_document turns into a curve document; every curve read must then evaluate to finite
+// values (curve_checks.hpp). Refusing with castel::Error is fine; anything else escaping is
+// a finding. OCCT itself is not instrumented: see fuzz/README.md on its signal handlers.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "castel/error.hpp"
+#include "castel/occt/model.hpp"
+#include "curve_checks.hpp"
+#include "finding.hpp"
+
+namespace {
+
+using castel::fuzz::finding;
+
+std::string temporary_file(bool iges) {
+  return (std::filesystem::temp_directory_path() /
+          ("castel_fuzz_" + std::to_string(::getpid()) + (iges ? ".igs" : ".stp")))
+      .string();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::string path = temporary_file((data[0] & 1) != 0);
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  }
+  try {
+    castel::occt::ReadOptions options;
+    options.heal = (data[0] & 2) == 0;
+    const castel::occt::Model model = castel::occt::read_model(path, options);
+    for (std::size_t i = 0; i < model.curves.size(); ++i)
+      castel::fuzz::check_curve(model.curves[i].curve, "curves[" + std::to_string(i) + "]", 2);
+    const castel::DocumentOf<3> document = castel::occt::to_document(model);
+    if (document.curves.size() != model.curves.size())
+      finding("to_document gives " + std::to_string(document.curves.size()) + " curves for " +
+              std::to_string(model.curves.size()) + " model curves");
+    document.resolve_wires();
+  } catch (const castel::Error& e) {
+    castel::fuzz::refused(e.what());  // a message naming the file
+  } catch (const std::exception& e) {
+    finding(std::string("a std::exception that is not castel::Error: ") + e.what());
+  } catch (...) {
+    finding("an exception that is not a std::exception (an OCCT Standard_Failure castel let through?)");
+  }
+  std::filesystem::remove(path);
+  return 0;
+}
