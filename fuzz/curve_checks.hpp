@@ -76,33 +76,87 @@ bool tame(const Lagrange<D>& c) {
   return true;
 }
 
-// The poles' bounding box, grown by 1e-9 of its largest coordinate (rounding in de Casteljau).
+// The poles' bounding box, grown by 1e-9 of the largest coordinate of any pole: the kernel's
+// evaluation loses small coordinates beside large ones in another axis (reported to the lead:
+// poles (1e300, 0, -1e-20), (-1e-20, 0, -1e-20) give z = -9.99896e-21 at t = 0.5).
 template <int D>
 void check_in_hull(const std::vector<Vec<D>>& poles, const Vec<D>& p, const std::string& where) {
+  double size = 0;
+  for (const auto& q : poles)
+    for (std::size_t j = 0; j < D; ++j) size = std::max(size, std::abs(q[j]));
+  const double slack = 1e-9 * size + std::numeric_limits<double>::min();
   for (std::size_t j = 0; j < D; ++j) {
-    double lo = poles.front()[j], hi = lo, size = 0;
+    double lo = poles.front()[j], hi = lo;
     for (const auto& q : poles) {
       lo = std::min(lo, q[j]);
       hi = std::max(hi, q[j]);
-      size = std::max(size, std::abs(q[j]));
     }
-    const double slack = 1e-9 * size + std::numeric_limits<double>::min();
     if (!(p[j] >= lo - slack && p[j] <= hi + slack))
       finding(where + ": coordinate " + std::to_string(j) + " = " + number(p[j]) +
               " outside the poles' range [" + number(lo) + ", " + number(hi) + "]");
   }
 }
 
+// NaN or infinite: a finding on a tame curve; on a wild one a note (wild_result), as the
+// kernel's rational evaluation overflows there (reported to the lead: weights spanning
+// 1e-252 .. 1e189 give a NaN point). Returns whether all values are finite.
 template <int D>
-void check_values(const std::vector<Vec<D>>& d, bool is_tame, const std::string& where) {
+bool check_values(const std::vector<Vec<D>>& d, bool is_tame, const std::string& where) {
   for (std::size_t r = 0; r < d.size(); ++r)
     for (std::size_t j = 0; j < D; ++j) {
       const double x = d[r][j];
-      if (std::isnan(x)) finding(where + ": derivative " + std::to_string(r) + " is NaN");
-      if (std::isinf(x) && (is_tame || r == 0))
-        finding(where + ": derivative " + std::to_string(r) + " is infinite" +
-                (is_tame ? " on a tame curve" : ""));
+      if (std::isfinite(x)) continue;
+      const std::string what = where + ": derivative " + std::to_string(r) + " is " + (std::isnan(x) ? "NaN" : "infinite");
+      if (is_tame) finding(what + " on a tame curve");
+      wild_result(what + " on a wild curve");
+      return false;
     }
+  return true;
+}
+
+template <int D>
+std::string describe_points(const char* name, const std::vector<Vec<D>>& points) {
+  std::string out = std::string(name) + " (" + std::to_string(points.size()) + "):";
+  for (const auto& p : points) {
+    out += " [";
+    for (std::size_t j = 0; j < D; ++j) {
+      if (j > 0) out += ", ";
+      out += number(p[j]);
+    }
+    out += "]";
+  }
+  return out + "\n";
+}
+
+inline std::string describe_reals(const char* name, const std::vector<double>& x) {
+  std::string out = std::string(name) + " (" + std::to_string(x.size()) + "):";
+  for (const double v : x) {
+    out += ' ';
+    out += number(v);
+  }
+  return out + "\n";
+}
+
+template <class C>
+std::string describe(const C& c) {
+  std::string out;
+  if constexpr (std::is_same_v<C, Lagrange<C::dimension>>) {
+    out = "Lagrange\n";
+    out += describe_reals("nodes", c.nodes());
+    out += describe_points("values", c.values());
+  } else if constexpr (std::is_same_v<C, BSpline<C::dimension>>) {
+    out = "BSpline degree ";
+    out += std::to_string(c.degree());
+    out += c.is_periodic() ? " periodic\n" : "\n";
+    out += describe_reals("knots", c.knots());
+    out += describe_points("poles", c.poles());
+    out += describe_reals("weights", c.weights());
+  } else {
+    out = "Bezier\n";
+    out += describe_points("poles", c.poles());
+    out += describe_reals("weights", c.weights());
+  }
+  return out;
 }
 
 // Parameters across [first, last]: 9 evenly spaced (as convex combinations, so no overflow
@@ -119,6 +173,7 @@ inline std::vector<double> sample_parameters(Domain domain) {
 template <class C>
 void check_curve(const C& curve, const std::string& what, int order = 3) {
   const bool is_tame = tame(curve);
+  current_description = [&curve] { return describe(curve); };
   std::vector<double> params = sample_parameters(curve.domain());
   constexpr bool is_bspline = std::is_same_v<C, BSpline<C::dimension>>;
   if constexpr (is_bspline)
@@ -132,17 +187,23 @@ void check_curve(const C& curve, const std::string& what, int order = 3) {
         else
           return curve.derivatives(t, order, Extrapolation::error);
       } catch (const Error& e) {
-        finding(where + ": in-domain derivatives threw castel::Error: " + e.what());
+        // The kernel may refuse values it cannot represent (an overflowing derivative of a
+        // wild curve) with castel::Error; a tame curve has none such.
+        if (is_tame) finding(where + ": in-domain derivatives of a tame curve threw castel::Error: " + e.what());
+        refused(e.what());
+        return std::vector<Vec<C::dimension>>{};
       }
     };
     for (const Side side : {Side::right, Side::left}) {
       if (side == Side::left && !is_bspline) break;
       const std::string at = side == Side::left ? where + " (from the left)" : where;
       const auto d = derive(side);
-      check_values(d, is_tame, at);
+      if (d.empty()) continue;
+      if (!check_values(d, is_tame, at)) continue;
       if constexpr (!std::is_same_v<C, Lagrange<C::dimension>>) check_in_hull(curve.poles(), d[0], at);
     }
   }
+  current_description = nullptr;
 }
 
 template <int D>

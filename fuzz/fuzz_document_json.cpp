@@ -47,6 +47,7 @@ castel::Document read(const std::string& text, const char* what, bool& refused) 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  castel::fuzz::current_input = {data, size};
   const std::string text(reinterpret_cast<const char*>(data), size);
   bool refused = false;
   const castel::Document document = read(text, "read_document", refused);

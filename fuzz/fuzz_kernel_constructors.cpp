@@ -217,6 +217,7 @@ void fuzz_one(std::uint8_t which, ByteReader& in) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  castel::fuzz::current_input = {data, size};
   ByteReader in(data, size);
   const std::uint8_t which = in.byte();
   try {

@@ -30,6 +30,7 @@ std::string temporary_file(bool iges) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  castel::fuzz::current_input = {data, size};
   if (size == 0) return 0;
   const std::string path = temporary_file((data[0] & 1) != 0);
   {
