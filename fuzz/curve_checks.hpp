@@ -80,7 +80,7 @@ bool tame(const Lagrange<D>& c) {
 // evaluation loses small coordinates beside large ones in another axis (reported to the lead:
 // poles (1e300, 0, -1e-20), (-1e-20, 0, -1e-20) give z = -9.99896e-21 at t = 0.5).
 template <int D>
-void check_in_hull(const std::vector<Vec<D>>& poles, const Vec<D>& p, const std::string& where) {
+void check_in_hull(const std::vector<Vec<D>>& poles, const Vec<D>& p, bool is_tame, const std::string& where) {
   double size = 0;
   for (const auto& q : poles)
     for (std::size_t j = 0; j < D; ++j) size = std::max(size, std::abs(q[j]));
@@ -92,7 +92,7 @@ void check_in_hull(const std::vector<Vec<D>>& poles, const Vec<D>& p, const std:
       hi = std::max(hi, q[j]);
     }
     if (!(p[j] >= lo - slack && p[j] <= hi + slack))
-      finding(where + ": coordinate " + std::to_string(j) + " = " + number(p[j]) +
+      (is_tame ? finding : wild_result)(where + ": coordinate " + std::to_string(j) + " = " + number(p[j]) +
               " outside the poles' range [" + number(lo) + ", " + number(hi) + "]");
   }
 }
@@ -200,7 +200,7 @@ void check_curve(const C& curve, const std::string& what, int order = 3) {
       const auto d = derive(side);
       if (d.empty()) continue;
       if (!check_values(d, is_tame, at)) continue;
-      if constexpr (!std::is_same_v<C, Lagrange<C::dimension>>) check_in_hull(curve.poles(), d[0], at);
+      if constexpr (!std::is_same_v<C, Lagrange<C::dimension>>) check_in_hull(curve.poles(), d[0], is_tame, at);
     }
   }
   current_description = nullptr;
