@@ -322,3 +322,33 @@ BOOST_AUTO_TEST_CASE(limits_are_enforced_with_clear_errors) {
              "nodes: 10001 exceed castel's limit of 10000 for a Lagrange interpolant (its weights cost O(n^2)); "
              "interpolate with a spline instead");
 }
+
+// Found by fuzz_kernel_constructors (fuzz/crashers/kernel_constructors/).
+BOOST_AUTO_TEST_CASE(fuzzer_findings_stay_fixed) {
+  using castel::test::error_message;
+  // A huge x must not cost z its digits: each coordinate is scaled on its own.
+  const BSpline<3> wide(1, {0, 0, 1, 1}, {Vec<3>{1e300, 0, -1e-20}, Vec<3>{-1e-20, 0, -1e-20}});
+  BOOST_TEST(wide.evaluate(0.5)[2] == -1e-20);
+  const BSpline<3> wider(1, {0, 0, 1, 1}, {Vec<3>{1e200, 0, -9.1e-132}, Vec<3>{0, 0, -9.1e-132}});
+  BOOST_TEST(wider.evaluate(0.25)[2] == -9.1e-132);
+  // Weights outside [1e-100, 1e100] are refused; 1e-100 and 1e100 together evaluate finitely
+  // (points everywhere; derivatives where they are finite: at the ends the k-th is of the
+  // order of the weight ratio 1e200 to the k, beyond the doubles).
+  const std::vector<Vec<2>> arc{{1, 0}, {1, 1}, {0, 1}};
+  BOOST_TEST(error_message([&] { Bezier<2>(arc, {1, 1.0081827516217393e-308, 1e-309}); }) ==
+             "weights[1] = 1.0081827516217393e-308 is outside castel's range [1e-100, 1e100]; scale every weight "
+             "by one factor, which leaves the curve unchanged");
+  const Bezier<2> extreme(arc, {1e-100, 1e100, 1e-100});
+  for (double t : {0.0, 1e-3, 0.5, 1.0})
+    for (int c = 0; c < 2; ++c) BOOST_TEST(std::isfinite(extreme.evaluate(t)[c]), "t = " << t);
+  for (const auto& d : extreme.derivatives(0.5, 2))
+    for (int c = 0; c < 2; ++c) BOOST_TEST(std::isfinite(d[c]));
+  // Nodes clustered in [-26, 58] and one at 4080.25: inside the domain the second
+  // barycentric formula cancelled to noise and reported an overflow. The exact value
+  // (rational arithmetic, y0 L0(t)) is 337071215243538.56.
+  std::vector<Vec<3>> values(9, Vec<3>{0, 0, 0});
+  values[0] = {0.16796875, 0, 0};
+  const Lagrange<3> spread({6, 48, 58, 1, 8, 37, -26, 4080.25, 0.35546875}, values);
+  BOOST_TEST(spread.evaluate(2540.40625)[0] == 337071215243538.56, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(spread.derivatives(2540.40625, 1)[1][0] == 716650442911.8035, boost::test_tools::tolerance(1e-2));
+}

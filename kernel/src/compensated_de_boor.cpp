@@ -134,18 +134,21 @@ template <int D, class Out>
 void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
            std::span<const double> w, double t, std::span<Out> out) {
   const auto n = static_cast<std::size_t>(p) + 1;
-  double largest = 0;
+  // One exponent per coordinate, which the triangle never mixes: a huge x must not push a
+  // small z into the subnormals.
+  std::array<double, D> largest{};
   for (std::size_t i = 0; i < n; ++i)  // std::max, not max_abs's fmax: a library call here
-    for (int c = 0; c < D; ++c) largest = std::max(largest, std::fabs(P[i][c]));
-  const int e = scale_exponent(largest);
+    for (int c = 0; c < D; ++c) largest[c] = std::max(largest[c], std::fabs(P[i][c]));
+  std::array<int, D> e;
+  for (int c = 0; c < D; ++c) e[c] = scale_exponent(largest[c]);
   if (w.empty()) {
     Scratch<Node<D>> q(n);
     for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < D; ++c) q[i].v[c] = scaled(P[i][c], -e), q[i].e[c] = 0;
+      for (int c = 0; c < D; ++c) q[i].v[c] = scaled(P[i][c], -e[c]), q[i].e[c] = 0;
     Scratch<Node<D>> h(out.size());
     piece_derivatives<D>(p, u, q, t, std::span(&h[0], out.size()));
     for (std::size_t j = 0; j < out.size(); ++j)
-      for (int c = 0; c < D; ++c) store<D>(out[j], c, scaled(dd::two_sum(h[j].v[c], h[j].e[c]), e));
+      for (int c = 0; c < D; ++c) store<D>(out[j], c, scaled(dd::two_sum(h[j].v[c], h[j].e[c]), e[c]));
     return;
   }
   double heaviest = 0;
@@ -155,7 +158,7 @@ void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
   for (std::size_t i = 0; i < n; ++i) {
     const double wi = scaled(w[i], -ew);
     for (int c = 0; c < D; ++c) {
-      const DoubleDouble wp = dd::two_product(wi, scaled(P[i][c], -e));  // w P, exactly
+      const DoubleDouble wp = dd::two_product(wi, scaled(P[i][c], -e[c]));  // w P, exactly
       q[i].v[c] = wp.hi;
       q[i].e[c] = wp.lo;
     }
@@ -178,7 +181,7 @@ void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
     }
     for (int c = 0; c < D; ++c) {
       C[j][c] = v[c] / w0;
-      store<D>(out[j], c, scaled(C[j][c], e));
+      store<D>(out[j], c, scaled(C[j][c], e[c]));
     }
   }
 }

@@ -129,15 +129,15 @@ Lagrange<D>::Lagrange(std::vector<double> nodes, std::vector<Vec<D>> values)
   // Near node i the divided difference (g(x_i) - c) / (x_i - t) loses about
   // log(gap_i / |t - x_i|) digits, and the identity sum_j w_j g(x_j) = 0 loses about
   // log(max |w| / |w_i|): use the identity where it loses less.
-  double max_weight = 0;
-  for (double w : weights_) max_weight = std::fmax(max_weight, std::fabs(w));
+  double heaviest = 0;
+  for (double w : weights_) heaviest = std::fmax(heaviest, std::fabs(w));
   const std::vector<std::size_t> order = increasing_order(nodes_);
   identity_radius_.assign(count, 0.0);
   for (std::size_t s = 0; s < count; ++s) {
     double gap = INFINITY;
     if (s > 0) gap = std::fmin(gap, nodes_[order[s]] - nodes_[order[s - 1]]);
     if (s + 1 < count) gap = std::fmin(gap, nodes_[order[s + 1]] - nodes_[order[s]]);
-    identity_radius_[order[s]] = gap * (std::fabs(weights_[order[s]]) / max_weight);
+    identity_radius_[order[s]] = gap * (std::fabs(weights_[order[s]]) / heaviest);
   }
 }
 
@@ -165,13 +165,15 @@ std::vector<double> Lagrange<D>::scaled_lambdas(double t, std::size_t nearest) c
 // polynomial l(t) / (t - x_i), in the capacity-scaled units of the weights: the first
 // formula, backward stable for every t, whereas the second's error bound grows with the
 // Lebesgue function, which is large outside (Higham 2004, "The numerical stability of
-// barycentric Lagrange interpolation", IMA J. Numer. Anal. 24).
+// barycentric Lagrange interpolation", IMA J. Numer. Anal. 24). Inside, too, the first
+// formula is taken where sum_j mu_j cancels to below 1e-8 of sum_j |mu_j|: badly spread
+// nodes, where the second would divide by rounding noise.
 template <int D>
 double Lagrange<D>::normaliser(double t, std::size_t nearest, const std::vector<double>& mu) const {
   if (t >= first_ && t <= last_) {
-    double sum = 0;
-    for (double m : mu) sum += m;
-    return 1.0 / sum;
+    double sum = 0, magnitude = 0;
+    for (double m : mu) sum += m, magnitude += std::fabs(m);
+    if (std::fabs(sum) > 1e-8 * magnitude) return 1.0 / sum;
   }
   const double inverse_capacity = 4.0 / (last_ - first_);
   double product = 1.0;

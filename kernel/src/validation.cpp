@@ -81,6 +81,10 @@ void check_weights(const std::vector<double>& weights, std::size_t count) {
     if (!std::isfinite(weights[i]) || !(weights[i] > 0))
       throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
                   " must be finite and > 0");
+    else if (weights[i] < min_weight || weights[i] > max_weight)
+      throw Error(fmt_index("weights", i) + " = " + fmt_number(weights[i]) +
+                  " is outside castel's range [1e-100, 1e100]; scale every weight by one factor, which leaves "
+                  "the curve unchanged");
 }
 
 template void check_finite<2>(const Vec<2>&, const std::string&);

@@ -43,7 +43,8 @@ void check_degree(int degree);
 /// At most max_poles (limits.hpp) poles, named `what` in the message.
 void check_pole_count(std::size_t count, const char* what = "poles");
 
-/// Checks weights: none (a polynomial curve), or one finite weight > 0 per pole.
+/// Checks weights: none (a polynomial curve), or one per pole, each in [min_weight,
+/// max_weight] (limits.hpp).
 void check_weights(const std::vector<double>& weights, std::size_t pole_count);
 
 }  // namespace castel
