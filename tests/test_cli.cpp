@@ -1400,3 +1400,15 @@ BOOST_AUTO_TEST_CASE(readme_tour_is_the_real_output) {
   BOOST_TEST((std::find(actual.begin(), actual.end(), "(exit 2)") == actual.end()));
 }
 #endif
+
+// A number too big for a double in fit's JSON points is placed by line and column, as in a
+// curve document.
+BOOST_AUTO_TEST_CASE(fit_places_a_number_overflow) {
+  const std::string points = write_tmp("overflow_points.json", "{\"points\": [[0, 0],\n [1, 1e999], [2, 3]]}\n");
+  const Run r = cli("fit " + points + " --interpolate -o -");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err == "castel: error: " + points +
+                          ": malformed JSON: number overflow parsing '1e999' at line 2, column 6; fix the JSON at that "
+                          "line and column (NaN and Infinity are not JSON)\n",
+             r.err);
+}

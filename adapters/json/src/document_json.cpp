@@ -455,6 +455,13 @@ std::string place_of_quoted_token(const std::string& text, const std::string& wh
 
 }  // namespace
 
+std::string malformed_json(const std::string& source, const std::string& text, const std::string& parser_message) {
+  std::string what = parser_message;
+  const auto tag_end = what.find("] ");
+  if (tag_end != std::string::npos) what = what.substr(tag_end + 2);
+  return source + ": malformed JSON: " + what + place_of_quoted_token(text, what);
+}
+
 void check_document_size(std::uintmax_t bytes, const std::string& source) {
   if (bytes > max_document_bytes)
     throw Error(source + ": " + std::to_string(bytes >> 20) + " MB is more than castel reads as a curve document (" +
@@ -468,10 +475,7 @@ Document read_document(const std::string& text, const std::string& source) {
     root = json::parse(text);
   } catch (const json::exception& e) {
     // nlohmann's message names the byte, line and column; drop its "[json.exception...]" tag.
-    std::string what = e.what();
-    const auto tag_end = what.find("] ");
-    if (tag_end != std::string::npos) what = what.substr(tag_end + 2);
-    throw Error(source + ": malformed JSON: " + what + place_of_quoted_token(text, what));
+    throw Error(malformed_json(source, text, e.what()));
   }
   try {
     return read_root(root);

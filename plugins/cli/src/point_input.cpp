@@ -10,6 +10,7 @@
 
 #include "castel/error.hpp"
 #include "castel/format.hpp"
+#include "castel/json/document_json.hpp"
 
 namespace castel::cli {
 
@@ -174,14 +175,14 @@ PointSet<D> from_json(const std::string& path, const nlohmann::json& points, con
 }
 
 std::variant<PointSet<2>, PointSet<3>> read_json(const std::string& path, std::istream& in) {
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
   nlohmann::json root;
   try {
-    root = nlohmann::json::parse(in);
+    root = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    // nlohmann's message names the byte; drop its "[json.exception...]" tag.
-    const std::string what = e.what();
-    const auto tag_end = what.find("] ");
-    throw Error(path + ": malformed JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+    throw Error(json::malformed_json(path, text, e.what()));
   }
   const nlohmann::json* points = &root;
   const nlohmann::json* params = nullptr;

@@ -24,6 +24,10 @@ Document read_document(const std::string& text, const std::string& source = "<in
 /// Reads a file; a missing or unreadable file is a castel::Error naming it.
 Document read_document_file(const std::string& path);
 
+/// The message for JSON text nlohmann_json could not parse: `source: malformed JSON: ...`,
+/// with the line and column also where nlohmann gives none (a number overflowing a double).
+std::string malformed_json(const std::string& source, const std::string& text, const std::string& parser_message);
+
 /// The document as JSON text, two-space indented.
 std::string write_document(const Document& document);
 
