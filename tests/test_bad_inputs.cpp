@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-// The corpus of tests/bad_inputs (see its README.md) through analyze, info and tessellate: each
+// The corpus of tests/bad_inputs (see its README.md) through analyze, info, tessellate, eval and convert: each
 // file is refused with exit code 2 (never a signal), one line on stderr naming the file and the
 // problem, and nothing on stdout.
 namespace {
@@ -55,8 +55,12 @@ const std::string corpus = CASTEL_SOURCE_DIR "/tests/bad_inputs/";
 // Each command refuses `path` with exit 2, no output, and one stderr line
 // "castel: error: PATH..." that holds `problem`.
 void refused(const std::string& path, const std::string& problem) {
-  const std::array<std::vector<std::string>, 3> commands{
-      {{"analyze", path}, {"info", path}, {"tessellate", path, "--tol", "0.1"}}};
+  const std::string converted = std::string(CASTEL_TEST_TMP) + "/converted.json";
+  const std::array<std::vector<std::string>, 5> commands{{{"analyze", path},
+                                                          {"info", path},
+                                                          {"tessellate", path, "--tol", "0.1"},
+                                                          {"eval", path, "--n", "3"},
+                                                          {"convert", path, converted}}};
   for (const auto& args : commands) {
     BOOST_TEST_CONTEXT("castel " << args[0] << " " << path) {
       const Run r = cli(args);
