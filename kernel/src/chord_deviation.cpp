@@ -4,12 +4,35 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
-#include "castel/bezier_subdivision.hpp"
 
 namespace castel {
 
 namespace {
+
+// The loops below take the degree as a template argument N, 1 to fixed_degrees, or 0 for any
+// degree (read at run time): the same arithmetic in the same order, which a known count lets
+// the compiler unroll (a tessellation runs them dozens of times a chord).
+constexpr std::size_t fixed_degrees = 15;
+
+template <std::size_t N>
+using Degree = std::integral_constant<std::size_t, N>;
+
+template <class F, std::size_t... K>
+auto with_degree(std::size_t n, F&& f, std::index_sequence<K...>) {
+  decltype(f(Degree<0>{})) result{};
+  const bool fixed = ((n == K + 1 && (result = f(Degree<K + 1>{}), true)) || ...);
+  if (!fixed) result = f(Degree<0>{});
+  return result;
+}
+
+// f(Degree<n>{}) for degrees up to fixed_degrees, else f(Degree<0>{}).
+template <class F>
+auto with_degree(std::size_t n, F&& f) {
+  return with_degree(n, f, std::make_index_sequence<fixed_degrees>{});
+}
 
 template <int D>
 double largest_coordinate(const Vec<D>& v) {
@@ -45,7 +68,9 @@ double max_ratio(double a0, double a1, double a2, double b0, double b1, double b
 
 // Splits the Bernstein coefficients p[0..m) at 1/2 (de Casteljau): p becomes the right half,
 // `left` the left half.
-void halve(double* p, double* left, std::size_t m) {
+template <std::size_t M>
+void halve(double* p, double* left, std::size_t m_any) {
+  const std::size_t m = M ? M : m_any;
   left[0] = p[0];
   for (std::size_t r = 1; r < m; ++r) {
     for (std::size_t i = 0; i + r < m; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
@@ -54,17 +79,19 @@ void halve(double* p, double* left, std::size_t m) {
 }
 
 // The largest (or, `lowest`, the smallest) coefficient of each quarter of the Bernstein
-// polynomial q[0..m), m <= 32.
-std::array<double, 4> quarter_extremes(const double* q, std::size_t m, bool lowest) {
-  std::array<double, 4 * 32> quarter;  // [0, 1/4), [1/4, 1/2), [1/2, 3/4), [3/4, 1], m each
+// polynomial q[0..m), m <= 32 (M: m if fixed).
+template <std::size_t M>
+std::array<double, 4> quarter_extremes(const double* q, std::size_t m_any, bool lowest) {
+  const std::size_t m = M ? M : m_any;
+  std::array<double, 4 * (M ? M : 32)> quarter;  // [0, 1/4), [1/4, 1/2), [1/2, 3/4), [3/4, 1], m each
   double* const q0 = quarter.data();
   double* const q1 = q0 + m;
   double* const q2 = q1 + m;
   double* const q3 = q2 + m;
   std::copy(q, q + m, q3);
-  halve(q3, q1, m);  // q1: [0, 1/2], q3: [1/2, 1]
-  halve(q1, q0, m);
-  halve(q3, q2, m);
+  halve<M>(q3, q1, m);  // q1: [0, 1/2], q3: [1/2, 1]
+  halve<M>(q1, q0, m);
+  halve<M>(q3, q2, m);
   std::array<double, 4> out;
   for (std::size_t k = 0; k < 4; ++k) {
     const double* p = q0 + k * m;
@@ -82,13 +109,14 @@ std::array<double, 4> quarter_extremes(const double* q, std::size_t m, bool lowe
 // coefficients of one degree below 32, w > 0: on each quarter of [0, 1] (de Casteljau twice)
 // c is at most its largest coefficient and w at least its smallest (the convex hull
 // property). Infinity where a quarter's w coefficients are not all positive.
+template <std::size_t M>
 double max_ratio_by_quarters(std::span<const double> c, std::span<const double> w) {
-  const std::size_t m = c.size();
-  const std::array<double, 4> c_max = quarter_extremes(c.data(), m, false);
+  const std::size_t m = M ? M : c.size();
+  const std::array<double, 4> c_max = quarter_extremes<M>(c.data(), m, false);
   bool constant = true;
-  for (double x : w) constant = constant && x == w[0];
+  for (std::size_t i = 1; i < m; ++i) constant = constant && w[i] == w[0];
   const std::array<double, 4> w_min = constant ? std::array<double, 4>{w[0], w[0], w[0], w[0]}
-                                               : quarter_extremes(w.data(), m, true);
+                                               : quarter_extremes<M>(w.data(), m, true);
   double best = 0;
   for (std::size_t k = 0; k < 4; ++k) {
     if (!(w_min[k] > 0)) return std::numeric_limits<double>::infinity();
@@ -172,8 +200,16 @@ std::vector<Vec<D + 1>> restrict_homogeneous(std::span<const Vec<D + 1>> h, doub
 
 template <int D>
 void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::vector<Vec<D + 1>>& q) {
-  q.assign(h.begin(), h.end());
-  const std::size_t n = q.size() - 1;
+  q.resize(h.size());
+  restrict_homogeneous<D>(h, u0, u1, std::span<Vec<D + 1>>(q));
+}
+
+namespace {
+
+template <int D, std::size_t N>
+void restrict_into(std::span<const Vec<D + 1>> h, double u0, double u1, Vec<D + 1>* q) {
+  const std::size_t n = N ? N : h.size() - 1;
+  std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n + 1), q);
   // Left part of the split at u1: q[i] becomes the first point of the i-th level.
   if (u1 < 1) {
     for (std::size_t r = 1; r <= n; ++r)
@@ -187,23 +223,36 @@ void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, s
   }
 }
 
+}  // namespace
+
+template <int D>
+void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::span<Vec<D + 1>> q) {
+  with_degree(h.size() - 1, [&](auto degree) {
+    restrict_into<D, degree()>(h, u0, u1, q.data());
+    return 0;
+  });
+}
+
 namespace {
 
 // The bound, its quarter-by-quarter term computed only where the others are above
 // `tighten_above` (it costs as much as all of them together).
-template <int D>
+template <int D, std::size_t N>
 double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double tighten_above) {
-  const std::size_t n = h.size() - 1;
-  // Scratch kept between calls (a tessellation asks for many thousands of bounds): fixed up
-  // to degree 31, so that it needs neither an allocation nor zeroing.
+  const std::size_t n = N ? N : h.size() - 1;
+  // Scratch: on the stack for a fixed degree, else kept between calls (a tessellation asks
+  // for many thousands of bounds), fixed up to degree 31, so that it needs neither an
+  // allocation nor zeroing.
   constexpr std::size_t small = 32;
+  std::array<Vec<D>, N + 1> across_fixed;
+  std::array<double, N + 1> w_fixed;
   thread_local std::array<Vec<D>, small> across_small;
   thread_local std::array<double, small> w_small;
   thread_local std::vector<Vec<D>> across_large;
   thread_local std::vector<double> w_large;
-  Vec<D>* across = across_small.data();
-  double* w = w_small.data();
-  if (h.size() > small) {
+  Vec<D>* across = N ? across_fixed.data() : across_small.data();
+  double* w = N ? w_fixed.data() : w_small.data();
+  if (!N && h.size() > small) {
     across_large.resize(h.size());
     w_large.resize(h.size());
     across = across_large.data(), w = w_large.data();
@@ -243,7 +292,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     const Vec<D> n0 = w[0] * across[0], nn = w[n] * across[n];
     const double alpha = norm(n0), beta = norm(nn);
     // bern: the Bernstein coefficients of the triangle inequality's bound on |N(u)|.
-    std::array<double, small> bern;
+    std::array<double, N ? N + 1 : small> bern;
     std::array<Vec<D>, 2> r_cubic;
     double g2_max = 0, h_min = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j + 2 <= n; ++j) {
@@ -265,7 +314,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
                               planar_cubic_bound<D>(r_cubic[0], r_cubic[1], std::max(alpha, beta), w[0], bound);
     if (!planar_cubic && n >= 3 && n < small && std::sqrt(bound * bound + beyond * beyond) + rounding > tighten_above) {
       bern[0] = alpha, bern[n] = beta;
-      bound = std::min(bound, max_ratio_by_quarters(std::span<const double>(bern.data(), n + 1),
+      bound = std::min(bound, max_ratio_by_quarters<N ? N + 1 : 0>(std::span<const double>(bern.data(), n + 1),
                                                     std::span<const double>(w, n + 1)) * (1 + 1e-12));
     }
   }
@@ -284,17 +333,24 @@ double homogeneous_distance_to_segment(const Vec<D + 1>& h, const Vec<D>& A, con
 // allocation); `whole` is h's own bound. The halves share a point of the curve: where it is
 // farther than refine_above from the segment, so is the curve, no halving can bring the bound
 // to refine_above, and `whole` stands.
-template <int D>
+template <int D, std::size_t N>
 double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double whole, double refine_above,
               int depth, std::span<Vec<D + 1>> scratch) {
-  const std::size_t n = h.size() - 1;
+  const std::size_t n = N ? N : h.size() - 1;
   const std::span<Vec<D + 1>> left = scratch.first(n + 1), right = scratch.subspan(n + 1, n + 1);
-  detail::de_casteljau_split_into<Vec<D + 1>>(h, 0.5, left, right);
+  // de Casteljau at 1/2 (detail::de_casteljau_split_into), the triangle in `right`.
+  std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n + 1), right.begin());
+  left[0] = right[0];
+  for (std::size_t r = 1; r <= n; ++r) {
+    for (std::size_t i = 0; i + r <= n; ++i) right[i] = 0.5 * right[i] + 0.5 * right[i + 1];
+    left[r] = right[0];
+  }
   if (homogeneous_distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
   double halves = 0;
   for (const std::span<Vec<D + 1>> half : {left, right}) {
-    double e = bound_of<D>(std::span<const Vec<D + 1>>(half), A, B, 0.9 * refine_above);
-    if (e > refine_above && depth > 1) e = refine<D>(half, A, B, e, refine_above, depth - 1, scratch.subspan(2 * (n + 1)));
+    double e = bound_of<D, N>(std::span<const Vec<D + 1>>(half), A, B, 0.9 * refine_above);
+    if (e > refine_above && depth > 1)
+      e = refine<D, N>(half, A, B, e, refine_above, depth - 1, scratch.subspan(2 * (n + 1)));
     halves = std::max(halves, e);
     if (halves >= whole) return whole;
   }
@@ -305,18 +361,21 @@ double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, d
 
 template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
-  return bound_of<D>(h, A, B, 0.0);
+  return with_degree(h.size() - 1, [&](auto degree) { return bound_of<D, degree()>(h, A, B, 0.0); });
 }
 
 template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
                              int depth) {
-  // Bounds well below refine_above are not tightened: 0.9 of it.
-  const double whole = bound_of<D>(h, A, B, 0.9 * refine_above);
-  if (whole <= refine_above || depth <= 0 || h.size() < 3) return whole;
-  thread_local std::vector<Vec<D + 1>> scratch;
-  scratch.resize(2 * h.size() * static_cast<std::size_t>(depth));
-  return refine<D>(h, A, B, whole, refine_above, depth, std::span<Vec<D + 1>>(scratch));
+  return with_degree(h.size() - 1, [&](auto degree) {
+    constexpr std::size_t N = degree();
+    // Bounds well below refine_above are not tightened: 0.9 of it.
+    const double whole = bound_of<D, N>(h, A, B, 0.9 * refine_above);
+    if (whole <= refine_above || depth <= 0 || h.size() < 3) return whole;
+    thread_local std::vector<Vec<D + 1>> scratch;
+    scratch.resize(2 * h.size() * static_cast<std::size_t>(depth));
+    return refine<D, N>(h, A, B, whole, refine_above, depth, std::span<Vec<D + 1>>(scratch));
+  });
 }
 
 template <int D>
@@ -329,6 +388,8 @@ double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const
 template std::vector<Vec<3>> restrict_homogeneous<2>(std::span<const Vec<3>>, double, double);
 template void restrict_homogeneous<2>(std::span<const Vec<3>>, double, double, std::vector<Vec<3>>&);
 template void restrict_homogeneous<3>(std::span<const Vec<4>>, double, double, std::vector<Vec<4>>&);
+template void restrict_homogeneous<2>(std::span<const Vec<3>>, double, double, std::span<Vec<3>>);
+template void restrict_homogeneous<3>(std::span<const Vec<4>>, double, double, std::span<Vec<4>>);
 template std::vector<Vec<4>> restrict_homogeneous<3>(std::span<const Vec<4>>, double, double);
 template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&);
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);

@@ -277,29 +277,32 @@ struct Tessellator {
   // part), and their certified bound against the chord from A to B: B is given, or else the
   // last part's end (plain de Casteljau, for trials).
   struct Trial {
-    std::vector<std::vector<Vec<D + 1>>> parts;  // parts[0 .. count): storage reused
-    std::size_t count = 0;
+    std::vector<Vec<D + 1>> poles;  // the parts, `size` poles each, one after the other: storage reused
+    std::size_t size = 0, count = 0;
     Vec<D> B;
-    std::vector<Vec<D + 1>>& next() {
-      if (count == parts.size()) parts.emplace_back();
-      return parts[count++];
+    std::span<Vec<D + 1>> next() {
+      if (poles.size() < (count + 1) * size) poles.resize((count + 1) * size);
+      return std::span<Vec<D + 1>>(poles).subspan(count++ * size, size);
+    }
+    std::span<const Vec<D + 1>> part(std::size_t i) const {
+      return std::span<const Vec<D + 1>>(poles).subspan(i * size, size);
     }
   };
 
   void cut(const From& f, double b, Trial& out) const {
-    out.count = 0;
+    out.count = 0, out.size = f.right.size();
     const Piece<D>& first = pieces[f.k];
     const double ua = first.local(f.a);
     if (b <= first.last || f.k + 1 == pieces.size()) {
       const double v = ua < 1 ? (first.local(b) - ua) / (1 - ua) : 1.0;
       restrict_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), 0.0, v, out.next());
     } else {
-      out.next() = f.right;
+      std::ranges::copy(f.right, out.next().begin());
       std::size_t k = f.k + 1;
-      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) out.next().assign(pieces[k].h.begin(), pieces[k].h.end());
+      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) std::ranges::copy(pieces[k].h, out.next().begin());
       restrict_homogeneous<D>(pieces[k].h, 0.0, pieces[k].local(b), out.next());
     }
-    out.B = project<D>(out.parts[out.count - 1].back());
+    out.B = project<D>(out.part(out.count - 1).back());
   }
 
   // Where a part's bound is over the tolerance, halving the part (up to 4 times) may show the
@@ -308,7 +311,7 @@ struct Tessellator {
   double certify(const From& f, const Trial& t, const Vec<D>& B) const {
     double e = 0;
     for (std::size_t i = 0; i < t.count; ++i)
-      e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(t.parts[i]), f.A, B, options.tolerance, 4));
+      e = std::max(e, chord_deviation_bound<D>(t.part(i), f.A, B, options.tolerance, 4));
     return e;
   }
 
@@ -353,9 +356,9 @@ struct Tessellator {
     const double tol = options.tolerance * (1 - 1e-9), target = std::sqrt(aim * tol);
     const std::size_t start = out.params.size();
     const double ta = out.params.back();
-    From& f = from_;
+    From& f = from_scratch();
     from(ta, out.points.back(), f);
-    Trial& trial = trial_;
+    Trial& trial = trial_scratch();
     const auto append = [&](double t, const Vec<D>& p, double e) {
       out.params.push_back(t);
       out.points.push_back(p);
@@ -447,9 +450,15 @@ struct Tessellator {
     }
   }
 
-  // Scratch reused by every run.
-  mutable From from_;
-  mutable Trial trial_;
+  // Scratch reused by every run, and by the next tessellation on this thread.
+  static From& from_scratch() {
+    thread_local From f;
+    return f;
+  }
+  static Trial& trial_scratch() {
+    thread_local Trial t;
+    return t;
+  }
 };
 
 void check_positive(const char* name, double x) {
@@ -477,7 +486,7 @@ double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A,
   tess.cut(f, b, trial);
   double e = 0;
   for (std::size_t i = 0; i < trial.count; ++i)
-    e = std::max(e, chord_deviation_bound<D>(std::span<const Vec<D + 1>>(trial.parts[i]), A, B, refine_above, 4));
+    e = std::max(e, chord_deviation_bound<D>(trial.part(i), A, B, refine_above, 4));
   return e;
 }
 
@@ -505,10 +514,13 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     throw Error("tolerance = " + fmt_number(options.tolerance) + " is below what doubles resolve at these coordinates (" +
                 fmt_number(floor) + ")");
   const Tessellator<D> tess(curve, options);
-  Tessellation<D> out;
   const Domain dom = curve.domain();
+  // Scratch kept for the next tessellation on this thread: the placement grows `work`, which
+  // is copied out at its exact size.
+  thread_local std::vector<double> forced;
+  thread_local Tessellation<D> work, retry;
   // Forced vertices: the ends, knots of multiplicity >= degree, cusps.
-  std::vector<double> forced{dom.first};
+  forced.assign(1, dom.first);
   for (const auto& [t, m] : curve.interior_knots())
     if (m >= curve.degree()) forced.push_back(t);
   for (double t : cusps(tess.pieces))
@@ -523,34 +535,39 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     return Error("tolerance = " + fmt_number(options.tolerance) + " needs about " + fmt_number(std::ceil(needed)) +
                  " points, above max_points = " + std::to_string(options.max_points));
   };
-  out.params = {dom.first};
-  out.points = {tess.point(dom.first)};
-  out.forced = {0};
-  Tessellation<D> retry;
+  work.params.assign(1, dom.first);
+  work.points.assign(1, tess.point(dom.first));
+  work.deviation_bounds.clear();
+  work.forced.assign(1, 0);
   for (std::size_t r = 0; r + 1 < forced.size(); ++r) {
-    const std::size_t start = out.params.size();
-    tess.run(forced[r + 1], out);
-    if (out.params.size() > options.max_points) throw too_many();
+    const std::size_t start = work.params.size();
+    tess.run(forced[r + 1], work);
+    if (work.params.size() > options.max_points) throw too_many();
     // Each chord of the 0.99 window may be up to 0.5% shorter than it could be: where the
     // last chord is shorter than that slack, the run again with a window of 0.9995 may save
     // its vertex.
-    const std::size_t chords = out.params.size() - start;
-    const double run_length = forced[r + 1] - forced[r], last = out.params.back() - out.params[out.params.size() - 2];
+    const std::size_t chords = work.params.size() - start;
+    const double run_length = forced[r + 1] - forced[r], last = work.params.back() - work.params[work.params.size() - 2];
     if (chords >= 2 && last <= 0.006 * run_length) {
       retry.params.assign(1, forced[r]);
-      retry.points.assign(1, out.points[start - 1]);
+      retry.points.assign(1, work.points[start - 1]);
       retry.deviation_bounds.clear();
       tess.run(forced[r + 1], retry, 0.9995);
       if (retry.params.size() - 1 < chords) {
-        out.params.resize(start), out.points.resize(start), out.deviation_bounds.resize(start - 1);
-        out.params.insert(out.params.end(), retry.params.begin() + 1, retry.params.end());
-        out.points.insert(out.points.end(), retry.points.begin() + 1, retry.points.end());
-        out.deviation_bounds.insert(out.deviation_bounds.end(), retry.deviation_bounds.begin(),
-                                    retry.deviation_bounds.end());
+        work.params.resize(start), work.points.resize(start), work.deviation_bounds.resize(start - 1);
+        work.params.insert(work.params.end(), retry.params.begin() + 1, retry.params.end());
+        work.points.insert(work.points.end(), retry.points.begin() + 1, retry.points.end());
+        work.deviation_bounds.insert(work.deviation_bounds.end(), retry.deviation_bounds.begin(),
+                                     retry.deviation_bounds.end());
       }
     }
-    out.forced.push_back(out.params.size() - 1);
+    work.forced.push_back(work.params.size() - 1);
   }
+  Tessellation<D> out;
+  out.params.assign(work.params.begin(), work.params.end());
+  out.points.assign(work.points.begin(), work.points.end());
+  out.deviation_bounds.assign(work.deviation_bounds.begin(), work.deviation_bounds.end());
+  out.forced.assign(work.forced.begin(), work.forced.end());
   std::vector<double>& params = out.params;
   std::vector<Vec<D>>& points = out.points;
   std::vector<double>& bounds = out.deviation_bounds;

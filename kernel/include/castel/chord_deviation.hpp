@@ -37,6 +37,10 @@ std::vector<Vec<D + 1>> restrict_homogeneous(std::span<const Vec<D + 1>> h, doub
 template <int D>
 void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::vector<Vec<D + 1>>& out);
 
+/// The same into `out`, of h's size.
+template <int D>
+void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::span<Vec<D + 1>> out);
+
 /// The certified bound of the header's comment for the curve with homogeneous control points
 /// `h` (all of it) and the segment [A, B].
 template <int D>
