@@ -415,9 +415,11 @@ struct Tessellator {
         if (bracketed && !(hi - lo > 1e-12 * (std::abs(hi) + std::abs(lo)))) break;
         if (!bracketed) {
           // The model through the last acceptable trial, or twice as far where the bound is
-          // still about 0.
-          const double d = lo - a;
-          x = g_lo + target > 1e-3 * target ? a + model_step(d, g_lo + target) : a + 2 * d;
+          // still about 0. Where the model sees no room past lo (its curvature term is off, as
+          // on a nearly straight stretch), the linear model: sqrt(bound) in proportion to the step.
+          const double d = lo - a, root = g_lo + target;
+          x = root > 1e-3 * target ? a + model_step(d, root) : a + 2 * d;
+          if (!(x > lo + 1e-3 * d)) x = a + d * target / root;
           x = upto_end(std::max(x, lo + 1e-3 * d));
         } else if (lo == a) {
           x = a + std::min(0.999 * (hi - a), model_step(hi - a, g_hi + target));  // nothing acceptable yet
