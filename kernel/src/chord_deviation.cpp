@@ -137,7 +137,8 @@ bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double 
   if (!(longer > 0)) return false;
   const Vec<D> e = (n1 >= n2 ? r1 : r2) / longer;
   const double s1 = dot(r1, e), s2 = dot(r2, e);
-  const double rest = std::max(norm(r1 - s1 * e), norm(r2 - s2 * e));
+  const Vec<D> rest1 = r1 - s1 * e, rest2 = r2 - s2 * e;
+  const double rest = std::sqrt(std::max(dot(rest1, rest1), dot(rest2, rest2)));
   const auto S = [&](double u) { return std::abs(3 * u * (1 - u) * ((1 - u) * s1 + u * s2)); };
   double top = 0;
   const auto consider = [&](double u) {
@@ -263,7 +264,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
   // One pass: each pole Q_i = h_i / w_i as s_i along the chord and W_i across it, in squares
   // until the end (one square root each, not one per pole).
   double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
-  double beyond = 0, hull2 = 0, to_segment2 = 0, to_A2 = 0;  // to_segment: the farthest pole from [A, B]
+  double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];
     const double inverse = 1 / w[i];
@@ -274,17 +275,24 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
       r[k] = q - A[k];
     }
     const double s = dot(r, c);
-    const double out = std::max({0.0, -s, s - length});
+    const double out = std::max(std::max(0.0, -s), s - length);
     beyond = std::max(beyond, out);
     across[i] = r - s * c;
     const double a2 = dot(across[i], across[i]);
     hull2 = std::max(hull2, a2);
     to_segment2 = std::max(to_segment2, a2 + out * out);
-    to_A2 = std::max(to_A2, dot(r, r));
   }
   const double rounding = 8.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * coordinate;
   // A chord of (nearly) no length: the distance to A, by the convex hull.
-  if (!(length > 1e-12 * coordinate) || length == 0) return std::sqrt(to_A2) + length + rounding;
+  if (!(length > 1e-12 * coordinate) || length == 0) {
+    double to_A2 = 0;
+    for (std::size_t i = 0; i <= n; ++i) {
+      Vec<D> r;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) r[k] = h[i][k] * (1 / w[i]) - A[k];
+      to_A2 = std::max(to_A2, dot(r, r));
+    }
+    return std::sqrt(to_A2) + length + rounding;
+  }
   double bound = std::sqrt(hull2);
   if (n >= 1) {
     // N = sum w_i W_i B_i split as (1 - u) N_0 + u N_n + u (1 - u) G(u), likewise w with H.
@@ -303,7 +311,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
       const double r2 = dot(r, r);
       g2_max = std::max(g2_max, r2 * lift * lift);
       h_min = std::min(h_min, (w[j + 1] - ((1 - f) * w[0] + f * w[n])) * lift);
-      if (n < small) bern[j + 1] = (1 - f) * alpha + f * beta + std::sqrt(r2);
+      if (n < small) bern[j + 1] = r2;  // made the coefficient below, where the quarters need it
     }
     const double g_max = std::sqrt(g2_max);
     if (n < 2) h_min = 0;
@@ -313,6 +321,10 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     const bool planar_cubic = n == 3 && w[0] == w[1] && w[1] == w[2] && w[2] == w[3] &&
                               planar_cubic_bound<D>(r_cubic[0], r_cubic[1], std::max(alpha, beta), w[0], bound);
     if (!planar_cubic && n >= 3 && n < small && std::sqrt(bound * bound + beyond * beyond) + rounding > tighten_above) {
+      for (std::size_t j = 0; j + 2 <= n; ++j) {
+        const double f = split_table.f[n][j];
+        bern[j + 1] = (1 - f) * alpha + f * beta + std::sqrt(bern[j + 1]);
+      }
       bern[0] = alpha, bern[n] = beta;
       bound = std::min(bound, max_ratio_by_quarters<N ? N + 1 : 0>(std::span<const double>(bern.data(), n + 1),
                                                     std::span<const double>(w, n + 1)) * (1 + 1e-12));
