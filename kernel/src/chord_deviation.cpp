@@ -82,6 +82,30 @@ void halve(double* p, double* left, std::size_t m_any) {
 // polynomial q[0..m), m <= 32 (M: m if fixed).
 template <std::size_t M>
 std::array<double, 4> quarter_extremes(const double* q, std::size_t m_any, bool lowest) {
+  if constexpr (M > 0) {
+    // The same halvings on values (no array in memory for the compiler to keep in step).
+    const auto halves = [](std::array<double, M> p) {  // {left, right}
+      std::array<std::array<double, M>, 2> out;
+      out[0][0] = p[0];
+      for (std::size_t r = 1; r < M; ++r) {
+        for (std::size_t i = 0; i + r < M; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
+        out[0][r] = p[0];
+      }
+      out[1] = p;
+      return out;
+    };
+    std::array<double, M> whole;
+    std::copy(q, q + M, whole.begin());
+    const auto [first, second] = halves(whole);
+    const auto [q0, q1] = halves(first);
+    const auto [q2, q3] = halves(second);
+    const auto extreme = [lowest](const std::array<double, M>& p) {
+      double e = p[0];
+      for (std::size_t i = 1; i < M; ++i) e = lowest ? std::min(e, p[i]) : std::max(e, p[i]);
+      return e;
+    };
+    return {extreme(q0), extreme(q1), extreme(q2), extreme(q3)};
+  }
   const std::size_t m = M ? M : m_any;
   std::array<double, 4 * (M ? M : 32)> quarter;  // [0, 1/4), [1/4, 1/2), [1/2, 3/4), [3/4, 1], m each
   double* const q0 = quarter.data();
@@ -267,12 +291,19 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
   double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];
-    const double inverse = 1 / w[i];
     Vec<D> r;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
-      const double q = h[i][k] * inverse;
-      coordinate = std::max(coordinate, std::abs(q));
-      r[k] = q - A[k];
+    if (w[i] == 1) {  // a polynomial piece's: no division (h_i / 1 is h_i exactly)
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+        coordinate = std::max(coordinate, std::abs(h[i][k]));
+        r[k] = h[i][k] - A[k];
+      }
+    } else {
+      const double inverse = 1 / w[i];
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+        const double q = h[i][k] * inverse;
+        coordinate = std::max(coordinate, std::abs(q));
+        r[k] = q - A[k];
+      }
     }
     const double s = dot(r, c);
     const double out = std::max(std::max(0.0, -s), s - length);
