@@ -350,7 +350,18 @@ struct Tessellator {
   // Chords are accepted within (1 - 1e-9) tol, so that a wire's joint moved by rounding
   // (wire_tessellation.hpp) keeps them within tol.
   // The run from out's last vertex to tb, appended to out.
-  void run(double tb, Tessellation<D>& out, double window = 0.99) const {
+  // A run again over the same range (a narrower window) takes its first trials from `guide`,
+  // the earlier run's chords (params and bounds, from its vertex guide_from on): the step
+  // that reaches the aim is about each chord's length times sqrt(aim tol / its bound), and
+  // the new run's vertices drift only a little past the earlier ones, so that this,
+  // interpolated between the chords, is a much nearer guess than the curvature's.
+  struct Guide {
+    const std::vector<double>& params;
+    const std::vector<double>& bounds;
+    std::size_t first;
+  };
+
+  void run(double tb, Tessellation<D>& out, double window = 0.99, const Guide* guide = nullptr) const {
     // Trials aim at the middle of the accepted window [window tol, tol].
     const double aim = 0.5 * (1 + window);
     const double tol = options.tolerance * (1 - 1e-9), target = std::sqrt(aim * tol);
@@ -375,6 +386,7 @@ struct Tessellator {
     // The last full step over its prediction: neighbouring chords see about the same error of
     // the curvature model, so the next first trial is corrected by it.
     double correction = 1;
+    std::size_t at = guide ? guide->first : 0;  // the guide's chord at the vertex
     while (f.a < tb) {
       if (out.params.size() - start > options.max_points) return;  // the caller reports the count
       const double a = f.a;
@@ -386,6 +398,18 @@ struct Tessellator {
       const auto upto_end = [tb](double x) { return x < tb ? x : tb; };
       const double predicted = predicted_step(f, aim * tol);
       double x = upto_end(a + correction * predicted);
+      if (guide) {
+        // The earlier run's chord i holding a, and its next one (not the run's last chord,
+        // whose bound says nothing of the step).
+        const auto& gp = guide->params;
+        while (at + 2 < gp.size() && gp[at + 1] <= a) ++at;
+        if (at + 2 < gp.size()) {
+          const auto reach = [&](std::size_t i) { return (gp[i + 1] - gp[i]) * std::sqrt(aim * tol / guide->bounds[i]); };
+          const double u = (a - gp[at]) / (gp[at + 1] - gp[at]);
+          const double step = at + 3 < gp.size() ? (1 - u) * reach(at) + u * reach(at + 1) : reach(at);
+          if (step > 0 && std::isfinite(step)) x = upto_end(a + step);
+        }
+      }
       int kept = 0;  // Illinois: which end of the bracket stayed last (-1 lo, 1 hi)
       // sqrt(bound) = alpha d + beta d^2 for a step d: alpha from the curvature at a (the
       // prediction), beta from a trial of step d1 (root sqrt(e1)); the bound grows faster than
@@ -546,15 +570,16 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     tess.run(forced[r + 1], work);
     if (work.params.size() > options.max_points) throw too_many();
     // Each chord of the 0.99 window may be up to 0.5% shorter than it could be: where the
-    // last chord is shorter than that slack, the run again with a window of 0.9995 may save
-    // its vertex.
+    // last chord is shorter than that slack, the run again with a window of 0.9997, guided by
+    // this one's chords, may save its vertex.
     const std::size_t chords = work.params.size() - start;
     const double run_length = forced[r + 1] - forced[r], last = work.params.back() - work.params[work.params.size() - 2];
     if (chords >= 2 && last <= 0.006 * run_length) {
       retry.params.assign(1, forced[r]);
       retry.points.assign(1, work.points[start - 1]);
       retry.deviation_bounds.clear();
-      tess.run(forced[r + 1], retry, 0.9995);
+      const typename Tessellator<D>::Guide guide{work.params, work.deviation_bounds, start - 1};
+      tess.run(forced[r + 1], retry, 0.9997, &guide);
       if (retry.params.size() - 1 < chords) {
         work.params.resize(start), work.points.resize(start), work.deviation_bounds.resize(start - 1);
         work.params.insert(work.params.end(), retry.params.begin() + 1, retry.params.end());
