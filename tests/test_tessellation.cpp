@@ -137,6 +137,20 @@ BOOST_AUTO_TEST_CASE(closed_and_periodic_curves) {
   BOOST_TEST(c.params.size() - 1 == 4 * static_cast<std::size_t>(std::ceil(quarter)));
 }
 
+BOOST_AUTO_TEST_CASE(a_run_just_short_of_fewer_chords_gets_them) {
+  // Arcs of k times the longest chord's angle 2 acos(1 - tol / r), less 1e-4 of it: k chords
+  // (the bound is exact on an arc). The 0.99 window alone leaves up to 0.25% of each chord
+  // and so a k + 1st; the narrow-window retry, its first trials from the run's own chords,
+  // must take it back.
+  const double r = 100, tol = 0.25, longest = 2 * std::acos(1 - tol / r);
+  for (int k = 3; k <= 10; ++k) {
+    const auto arc = nurbs_arc(Vec2{{0, 0}}, r, 0.3, k * longest * (1 - 1e-4));
+    const auto t = tessellate(arc, {tol});
+    check_certified(arc, t, tol);
+    BOOST_TEST(t.params.size() - 1 == static_cast<std::size_t>(k), "k = " << k);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(limits_on_angle_length_and_count) {
   const BSpline<2> s = to_bspline(Bezier<2>({Vec2{{0, 0}}, Vec2{{0, 100}}, Vec2{{100, 100}}, Vec2{{100, 0}}}));
   const auto plain = tessellate(s, {0.25});

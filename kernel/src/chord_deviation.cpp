@@ -232,8 +232,11 @@ void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, s
 namespace {
 
 template <int D, std::size_t N>
-void restrict_into(std::span<const Vec<D + 1>> h, double u0, double u1, Vec<D + 1>* q) {
+void restrict_into(std::span<const Vec<D + 1>> h, double u0, double u1, Vec<D + 1>* out) {
   const std::size_t n = N ? N : h.size() - 1;
+  // A fixed degree works on a local copy (no aliasing with h for the compiler to fear).
+  std::array<Vec<D + 1>, N + 1> local;
+  Vec<D + 1>* const q = N ? local.data() : out;
   std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n + 1), q);
   // Left part of the split at u1: q[i] becomes the first point of the i-th level.
   if (u1 < 1) {
@@ -246,6 +249,7 @@ void restrict_into(std::span<const Vec<D + 1>> h, double u0, double u1, Vec<D + 
     for (std::size_t r = 1; r <= n; ++r)
       for (std::size_t i = 0; i + r <= n; ++i) q[i] = (1 - v) * q[i] + v * q[i + 1];
   }
+  if (N) std::copy(q, q + n + 1, out);
 }
 
 }  // namespace
