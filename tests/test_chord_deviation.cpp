@@ -126,3 +126,30 @@ BOOST_AUTO_TEST_CASE(never_below_the_truth_and_close_to_it_on_short_ranges) {
   BOOST_TEST(median <= 1.02);
   BOOST_TEST(p90 <= 1.1);
 }
+
+// Degrees 13 to 20: the bound's loops run on a degree fixed at compile time up to 15 and
+// read at run time past it; both are bounds, the refined one too, and the restriction into a
+// span is the one into a vector.
+BOOST_AUTO_TEST_CASE(degrees_past_the_fixed_loops) {
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 80; ++trial) {
+    const int p = 13 + trial % 8;
+    const bool rational = trial % 2 == 0;
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
+    const Bezier<3> c(poles, rational ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const double u0 = 0.9 * unit(rng), u1 = u0 + 0.1 * unit(rng) + 1e-3;
+    const Vec3 A = c.evaluate(u0), B = c.evaluate(u1);
+    const double truth = true_deviation(c, u0, u1, A, B);
+    const double bound = chord_deviation_bound(c, u0, u1, A, B);
+    BOOST_TEST(bound >= truth * (1 - 1e-9), "trial " << trial);
+    const auto h = c.homogeneous();
+    const auto part = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1);
+    std::vector<Vec<4>> into(part.size());
+    restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1, std::span<Vec<4>>(into));
+    BOOST_TEST((into == part), "trial " << trial);
+    const double refined = chord_deviation_bound<3>(std::span<const Vec<4>>(part), A, B, 0.5 * bound, 4);
+    BOOST_TEST(refined >= truth * (1 - 1e-9), "trial " << trial);
+    BOOST_TEST(refined <= bound * (1 + 1e-12), "trial " << trial);
+  }
+}
