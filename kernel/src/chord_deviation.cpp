@@ -372,7 +372,8 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
 template <int D>
 double homogeneous_distance_to_segment(const Vec<D + 1>& h, const Vec<D>& A, const Vec<D>& B) {
   Vec<D> p;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = h[k] / h[static_cast<std::size_t>(D)];
+  const double w = h[static_cast<std::size_t>(D)];
+  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = w == 1 ? h[k] : h[k] / w;  // x / 1 is x
   return castel::distance_to_segment(p, A, B);
 }
 

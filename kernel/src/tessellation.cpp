@@ -34,7 +34,8 @@ struct Piece {
 template <int D>
 Vec<D> project(const Vec<D + 1>& h) {
   Vec<D> p;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = h[k] / h[static_cast<std::size_t>(D)];
+  const double w = h[static_cast<std::size_t>(D)];
+  for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) p[k] = w == 1 ? h[k] : h[k] / w;  // x / 1 is x
   return p;
 }
 
@@ -48,6 +49,10 @@ std::array<Vec<D>, 3> quotient_rule(const Vec<D + 1>& a, const Vec<D + 1>& a1, c
   const std::size_t w = static_cast<std::size_t>(D);
   const Vec<D> c = project<D>(a);
   Vec<D> d1, d2;
+  if (a[w] == 1 && a1[w] == 0 && a2[w] == 0) {  // a polynomial's: the same values, no division
+    for (std::size_t k = 0; k < w; ++k) d1[k] = a1[k], d2[k] = a2[k];
+    return {c, d1, d2};
+  }
   for (std::size_t k = 0; k < w; ++k) d1[k] = (a1[k] - a1[w] * c[k]) / a[w];
   for (std::size_t k = 0; k < w; ++k) d2[k] = (a2[k] - 2 * a1[w] * d1[k] - a2[w] * c[k]) / a[w];
   return {c, d1, d2};
