@@ -640,10 +640,11 @@ BOOST_AUTO_TEST_CASE(knots_next_to_an_end_stay_inside_under_rounding) {
 
 // The rational bound divided by the smallest weight, so weights spread over
 // 300 orders of magnitude gave a bound of 5.6e299 and nothing was removed or reduced. Each pole
-// is now divided by its own weight.
+// is now divided by its own weight. (Weights now lie in [1e-100, 1e100], limits.hpp, and the
+// operations' weights may grow a little: the spread is 180 orders.)
 BOOST_AUTO_TEST_CASE(rational_bounds_with_extreme_weights) {
   const BSpline<2> c(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {{{0, 0}}, {{1, 1}}, {{2, 0}}, {{3, 1}}, {{4, 0}}},
-                     {1e-150, 1e150, 1, 1e150, 1e-150});
+                     {1e-90, 1e90, 1, 1e90, 1e-90});
   const auto r = remove_knot(c, 0.5, 1, 1e3);
   BOOST_TEST(r.removed == 1);
   BOOST_TEST(r.error_bound <= 10.0);  // the poles lie in a box of diagonal sqrt(17)

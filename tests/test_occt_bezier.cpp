@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <Geom2d_BezierCurve.hxx>
+#include <Standard_ConstructionError.hxx>
 #include <Geom_BezierCurve.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Pnt2d.hxx>
@@ -23,8 +24,9 @@
 
 #include "castel/bezier.hpp"
 #include "castel/error.hpp"
-#include "support.hpp"
 #include "castel/occt/bezier_conversion.hpp"
+#include "support.hpp"
+#include "../adapters/occt/src/occt_guard.hpp"  // detail::guarded: the adapter's own, not public
 
 using castel::Bezier;
 using castel::Vec;
@@ -279,17 +281,17 @@ BOOST_AUTO_TEST_CASE(null_handles_refused) {
   BOOST_TEST(castel::test::error_message([&] { occt::from_occt(h2); }) == "from_occt: null Geom2d_BezierCurve handle");
 }
 
-// A weight castel accepts (finite, > 0) but OCCT refuses (<= gp::Resolution()): OCCT's
-// Standard_ConstructionError must come out as a castel::Error with OCCT's message.
+// OCCT's exceptions come out as castel::Error with OCCT's type and message (occt_guard.hpp).
+// A weight OCCT refuses (<= gp::Resolution()) used to reach OCCT; castel's own range
+// (limits.hpp) now refuses it first.
 BOOST_AUTO_TEST_CASE(occt_exceptions_become_castel_errors) {
+  const std::string m = castel::test::error_message([] {
+    castel::occt::detail::guarded("to_occt(Bezier<3>)", []() -> int { throw Standard_ConstructionError("weight too small"); });
+  });
+  BOOST_TEST(m == "to_occt(Bezier<3>): OCCT Standard_ConstructionError: weight too small");
   const double tiny = 1e-310;  // subnormal, below DBL_MIN = gp::Resolution()
-  const Bezier<3> c3({{{0, 0, 0}}, {{1, 0, 0}}, {{2, 1, 0}}}, {1.0, tiny, 1.0});
-  const Bezier<2> c2({{{0, 0}}, {{1, 0}}, {{2, 1}}}, {1.0, tiny, 1.0});
-  const auto m3 = castel::test::error_message([&] { occt::to_occt(c3); });
-  const auto m2 = castel::test::error_message([&] { occt::to_occt(c2); });
-  BOOST_TEST_MESSAGE("OCCT failure rethrown as: " << m3);
-  BOOST_TEST(m3.find("to_occt(Bezier<3>): OCCT Standard_ConstructionError") == 0, m3);
-  BOOST_TEST(m2.find("to_occt(Bezier<2>): OCCT Standard_ConstructionError") == 0, m2);
+  BOOST_TEST(castel::test::error_message([&] { Bezier<3>({{{0, 0, 0}}, {{1, 0, 0}}, {{2, 1, 0}}}, {1.0, tiny, 1.0}); }).find(
+                 "weights[1] = 1e-310 is outside castel's range [1e-100, 1e100]") == 0u);
 }
 
 // OCCT stores a curve whose weights are all equal as non-rational: the one case where
