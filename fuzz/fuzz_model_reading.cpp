@@ -2,7 +2,8 @@
 // file named .stp (first byte even) or .igs (odd), which castel::occt::read_model reads and
 // to_document turns into a curve document; every curve read must then evaluate to finite
 // values (curve_checks.hpp). Refusing with castel::Error is fine; anything else escaping is
-// a finding. OCCT itself is not instrumented: see fuzz/README.md on its signal handlers.
+// a finding. OCCT itself is not instrumented; its signal handlers are routed so that a crash
+// gives a stack and a saved input (occt_signal_routing.hpp, fuzz/README.md).
 #include <unistd.h>
 
 #include <cstddef>
@@ -16,6 +17,7 @@
 #include "castel/occt/model.hpp"
 #include "curve_checks.hpp"
 #include "finding.hpp"
+#include "occt_signal_routing.hpp"
 
 namespace {
 
@@ -27,10 +29,28 @@ std::string temporary_file(bool iges) {
       .string();
 }
 
+// Under libFuzzer only (LLVMFuzzerInitialize ran): the replay, as the CLI, keeps OCCT's handlers.
+bool under_libfuzzer = false;
+
+// After read_model returns or throws: OCCT's signal handlers go behind the router.
+struct RouteSignalsOnExit {
+  ~RouteSignalsOnExit() { castel::fuzz::OcctSignalRouting::route_signals(); }
+};
+
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  under_libfuzzer = true;
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   castel::fuzz::current_input = {data, size};
+  static const bool saved = [] {  // at the first input: libFuzzer's handlers are in by then
+    if (under_libfuzzer) castel::fuzz::OcctSignalRouting::save_sanitizer_handlers();
+    return true;
+  }();
+  (void)saved;
   if (size == 0) return 0;
   const std::string path = temporary_file((data[0] & 1) != 0);
   {
@@ -40,7 +60,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     castel::occt::ReadOptions options;
     options.heal = (data[0] & 2) == 0;
-    const castel::occt::Model model = castel::occt::read_model(path, options);
+    const castel::occt::Model model = [&] {
+      const RouteSignalsOnExit route;
+      return castel::occt::read_model(path, options);
+    }();
     for (std::size_t i = 0; i < model.curves.size(); ++i)
       castel::fuzz::check_curve(model.curves[i].curve, "curves[" + std::to_string(i) + "]", 2);
     const castel::DocumentOf<3> document = castel::occt::to_document(model);
