@@ -47,7 +47,18 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   castel::fuzz::current_input = {data, size};
   static const bool saved = [] {  // at the first input: libFuzzer's handlers are in by then
-    if (under_libfuzzer) castel::fuzz::OcctSignalRouting::save_sanitizer_handlers();
+    if (!under_libfuzzer) return true;
+    castel::fuzz::OcctSignalRouting::save_sanitizer_handlers();
+    // A first read_model on a dummy file, so that OCCT's handlers are in and routed before
+    // the first real input too (a crasher replayed alone).
+    const std::string dummy = temporary_file(false) + ".brep";
+    std::ofstream(dummy) << "not a BREP file\n";
+    try {
+      const RouteSignalsOnExit route;
+      (void)castel::occt::read_model(dummy, {});
+    } catch (const castel::Error&) {
+    }
+    std::filesystem::remove(dummy);
     return true;
   }();
   (void)saved;

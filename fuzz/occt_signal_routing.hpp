@@ -10,13 +10,19 @@
 // sanitizer's or libFuzzer's handler back.
 #pragma once
 
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <Standard_ErrorHandler.hxx>
 
 #include <array>
 #include <cstddef>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "finding.hpp"
 
 extern "C" void __sanitizer_print_stack_trace() __attribute__((weak));
 
@@ -30,6 +36,7 @@ class OcctSignalRouting {
     for (int sig = 1; sig < count; ++sig)
       if (sig != SIGKILL && sig != SIGSTOP) saved_ok()[at(sig)] = ::sigaction(sig, nullptr, &sanitizer()[at(sig)]) == 0;
     is_saved() = true;
+    if (const char* dir = std::getenv("CASTEL_FUZZ_OCCT_SIGNAL_DIR")) note_dir() = dir;
   }
 
   /// Takes back from OCCT each signal whose handler is neither the sanitizer's nor the router.
@@ -42,7 +49,8 @@ class OcctSignalRouting {
       if (is_fault(sig)) {
         occt()[at(sig)] = now;
         struct sigaction router = now;  // OCCT's mask and flags: it longjmps out as before
-        router.sa_flags |= SA_SIGINFO;
+        // On ASan's alternate stack: a stack overflow must reach a handler too.
+        router.sa_flags |= SA_SIGINFO | SA_ONSTACK;
         router.sa_sigaction = &route;
         ::sigaction(sig, &router, nullptr);
       } else {
@@ -59,6 +67,25 @@ class OcctSignalRouting {
   static Actions& occt() { static Actions a{}; return a; }
   static std::array<bool, count>& saved_ok() { static std::array<bool, count> a{}; return a; }
   static bool& is_saved() { static bool b = false; return b; }
+  // Where the inputs of the first three OCCT-caught faults go (scripts/fuzz: the crash folder).
+  static std::string& note_dir() { static std::string d; return d; }
+
+  // The input being run as <note_dir>/occt-signal-<k>, with open and write only (async-signal-safe).
+  static void save_input(int k) {
+    if (note_dir().empty()) return;
+    char path[4096];
+    std::snprintf(path, sizeof path, "%s/occt-signal-%d", note_dir().c_str(), k);
+    const int fd = ::open(path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) return;
+    std::size_t done = 0;
+    while (done < current_input.size) {
+      const ssize_t n = ::write(fd, current_input.data + done, current_input.size - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+    std::fprintf(stderr, "FUZZ OCCT SIGNAL: input (%zu bytes) saved as %s\n", current_input.size, path);
+  }
 
   static bool is_fault(int sig) { return sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL; }
   static bool uses_siginfo(const struct sigaction& a) { return (a.sa_flags & SA_SIGINFO) != 0; }
@@ -77,6 +104,7 @@ class OcctSignalRouting {
         std::fprintf(stderr, "FUZZ OCCT SIGNAL: signal %d at address %p inside OCC_CATCH_SIGNALS; OCCT turns it into an exception\n",
                      sig, info != nullptr ? info->si_addr : nullptr);
         if (&__sanitizer_print_stack_trace != nullptr) __sanitizer_print_stack_trace();
+        save_input(shown);
       }
       if (uses_siginfo(to_occt))
         to_occt.sa_sigaction(sig, info, context);
