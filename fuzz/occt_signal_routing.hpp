@@ -12,12 +12,15 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <ucontext.h>
 #include <unistd.h>
 
 #include <Standard_ErrorHandler.hxx>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -95,16 +98,31 @@ class OcctSignalRouting {
   }
   static bool is_router(const struct sigaction& a) { return uses_siginfo(a) && a.sa_sigaction == &route; }
 
+  // The faulting instruction's address (x86-64 Linux; 0 elsewhere: then only the first shows).
+  static std::uintptr_t faulting_pc(void* context) {
+#if defined(__x86_64__) && defined(__linux__)
+    if (context != nullptr)
+      return static_cast<std::uintptr_t>(static_cast<ucontext_t*>(context)->uc_mcontext.gregs[REG_RIP]);
+#endif
+    (void)context;
+    return 0;
+  }
+
   static void route(int sig, siginfo_t* info, void* context) {
     const struct sigaction& to_occt = occt()[at(sig)];
     if (Standard_ErrorHandler::IsInTryBlock()) {
-      // An OCCT bug all the same (memory OCCT should not touch): the first three are shown.
-      static int shown = 0;
-      if (++shown <= 3) {
+      // An OCCT bug all the same (memory OCCT should not touch): the first fault at each of
+      // five faulting instructions is shown, so that a seed's fault does not hide the others.
+      static std::array<std::uintptr_t, 5> seen{};
+      static std::size_t shown = 0;
+      const std::uintptr_t pc = faulting_pc(context);
+      const auto end = seen.begin() + static_cast<std::ptrdiff_t>(shown);
+      if (shown < seen.size() && std::find(seen.begin(), end, pc) == end) {
+        seen[shown++] = pc;
         std::fprintf(stderr, "FUZZ OCCT SIGNAL: signal %d at address %p inside OCC_CATCH_SIGNALS; OCCT turns it into an exception\n",
                      sig, info != nullptr ? info->si_addr : nullptr);
         if (&__sanitizer_print_stack_trace != nullptr) __sanitizer_print_stack_trace();
-        save_input(shown);
+        save_input(static_cast<int>(shown));
       }
       if (uses_siginfo(to_occt))
         to_occt.sa_sigaction(sig, info, context);
