@@ -148,6 +148,25 @@ BOOST_AUTO_TEST_CASE(files_over_the_size_limits) {
 #endif
 }
 
+#if CASTEL_TEST_WITH_OCCT
+// What fuzz_model_reading found OCCT's readers do on broken files (fuzz/crashers/model_reading:
+// a segfault outside OCCT's catch blocks, which makes OCCT abort the process, and faults it
+// catches itself): each command still exits 2 with one line. The input's first byte chose
+// its format there (odd IGES, even STEP); the file is the bytes after it. (iges_conic_arc_hang.bin hangs OCCT; the reading
+// child's timeout covers it, test_cli a_single_hanging_reader_is_killed.)
+BOOST_AUTO_TEST_CASE(files_that_break_occts_reader) {
+  const std::string crashers = CASTEL_SOURCE_DIR "/fuzz/crashers/model_reading/";
+  for (const char* name : {"step_file_units_null_name", "step_add_entity_null_caught",
+                           "step_compute_transformation_null_caught", "step_property_definition_null_caught"}) {
+    const std::string bytes = slurp(crashers + name + ".bin");
+    BOOST_REQUIRE(!bytes.empty());
+    const std::string path = std::string(CASTEL_TEST_TMP) + "/" + name + ((bytes[0] & 1) != 0 ? ".igs" : ".stp");
+    std::ofstream(path, std::ios::binary) << bytes.substr(1);
+    refused(path, "");
+  }
+}
+#endif
+
 // Root reads a file whatever its mode, so the case is skipped when the tests run as root.
 BOOST_AUTO_TEST_CASE(unreadable_file) {
   if (geteuid() == 0) {

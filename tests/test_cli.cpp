@@ -1322,8 +1322,8 @@ BOOST_AUTO_TEST_CASE(a_single_hanging_reader_is_killed) {
   const std::string said = "castel: test: child ";
   BOOST_TEST_REQUIRE(r.err.rfind(said, 0) == 0u, r.err);
   const pid_t pid = static_cast<pid_t>(std::stol(r.err.substr(said.size())));
-  BOOST_TEST(r.err.find("castel: error: " + stp + ": OCCT's reader gave no answer after 1 s and was killed; raise "
-                        "--timeout, or check that the file is whole\n") != std::string::npos,
+  BOOST_TEST(r.err.find("castel: error: " + stp + ": OCCT's reader gave no answer after 1 s and was killed; check "
+                        "that the file is whole (castel analyze --timeout SEC gives it longer)\n") != std::string::npos,
              r.err);
   BOOST_TEST(::kill(pid, 0) == -1);
   BOOST_TEST(errno == ESRCH);

@@ -14,7 +14,7 @@ struct InputOptions {
   // STEP, IGES and BREP files are read by OCCT in a child process (model_input.cpp), so that
   // a crash of its reader is an error for that file; false: in this process (a child itself).
   bool isolate_reader = true;
-  double timeout = 0;  // seconds the reading child may take (0: no limit); then it is killed
+  double timeout = 600;  // seconds the reading child may take (0: no limit); then it is killed
 };
 
 /// True for the extensions the OCCT adapter reads and writes.

@@ -23,16 +23,17 @@ occt::Model read_model_here(const std::string& path, const InputOptions& options
 }
 
 // `castel read-model --child` (command_read_model.cpp) reads the file and answers one JSON
-// object on its stdout: {"model": ...} or {"error": message}. Its stderr is ours, so OCCT's
-// progress bar still shows on a terminal.
+// object on its stdout: {"model": ...} or {"error": message}. On a terminal its stderr is
+// ours, so OCCT's progress bar still shows; otherwise it is captured and dropped, so that
+// what OCCT prints when it aborts (fuzz/crashers/model_reading) does not reach a log.
 occt::Model read_model_in_child(const std::string& path, const InputOptions& options) {
   std::vector<std::string> arguments{"read-model", "--child"};
   if (options.raw) arguments.emplace_back("--raw");
   arguments.insert(arguments.end(), {"--", path});
-  const ChildOutcome c = run_self(arguments, options.timeout, true);
+  const ChildOutcome c = run_self(arguments, options.timeout, ::isatty(STDERR_FILENO) == 1);
   if (c.timed_out)
-    throw Error(fmt::format("{}: OCCT's reader gave no answer after {} s and was killed; raise --timeout, or check "
-                            "that the file is whole",
+    throw Error(fmt::format("{}: OCCT's reader gave no answer after {} s and was killed; check that the file is "
+                            "whole (castel analyze --timeout SEC gives it longer)",
                             path, options.timeout));
   if (c.signal != 0)
     throw Error(path + ": OCCT's reader died of " + describe_signal(c.signal) +
@@ -41,7 +42,8 @@ occt::Model read_model_in_child(const std::string& path, const InputOptions& opt
   if (answer.is_object() && answer.contains("error") && answer["error"].is_string())
     throw Error(answer["error"].get<std::string>());
   if (c.exit_code != 0 || !answer.is_object() || !answer.contains("model"))
-    throw Error(fmt::format("{}: the reading child exited with code {} without a model", path, c.exit_code));
+    throw Error(fmt::format("{}: OCCT's reader stopped (exit code {}) without a model: OCCT aborted on this file",
+                            path, c.exit_code));
   return model_from_json(answer["model"]);
 }
 

@@ -26,7 +26,8 @@ std::string next_step(const std::string& m, const std::string& command, const st
   if (has(m, ": malformed JSON: ")) return "fix the JSON at that line and column (NaN and Infinity are not JSON)";
   // STEP, IGES and BREP files OCCT could not read.
   if (has(m, "it holds no STEP data") || has(m, "it holds no IGES data") || has(m, "not an OCCT BREP file") ||
-      has(m, "OCCT cannot read it") || has(m, "OCCT's reader died of") || has(m, "the file is cut short"))
+      has(m, "OCCT cannot read it") || has(m, "OCCT's reader died of") || has(m, "the file is cut short") ||
+      has(m, "OCCT aborted on this file"))
     return "check that the file is whole and of the kind its extension says";
   if (has(m, "the file holds no shape that OCCT can transfer") || has(m, "OCCT transferred no shape"))
     return "check that the file holds geometry; --raw reads it without OCCT's shape healing";
