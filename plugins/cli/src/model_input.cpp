@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "batch_child.hpp"
@@ -24,13 +25,17 @@ occt::Model read_model_here(const std::string& path, const InputOptions& options
 
 // `castel read-model --child` (command_read_model.cpp) reads the file and answers one JSON
 // object on its stdout: {"model": ...} or {"error": message}. On a terminal its stderr is
-// ours, so OCCT's progress bar still shows; otherwise it is captured and dropped, so that
-// what OCCT prints when it aborts (fuzz/crashers/model_reading) does not reach a log.
+// ours, so OCCT's progress bar still shows; otherwise it is captured and only castel's own
+// lines ("castel: ...") are passed on, so that what OCCT prints when it aborts
+// (fuzz/crashers/model_reading) does not reach a log.
 occt::Model read_model_in_child(const std::string& path, const InputOptions& options) {
   std::vector<std::string> arguments{"read-model", "--child"};
   if (options.raw) arguments.emplace_back("--raw");
   arguments.insert(arguments.end(), {"--", path});
   const ChildOutcome c = run_self(arguments, options.timeout, ::isatty(STDERR_FILENO) == 1);
+  std::istringstream said(c.err);
+  for (std::string line; std::getline(said, line);)
+    if (line.rfind("castel: ", 0) == 0) std::cerr << line << "\n";
   if (c.timed_out)
     throw Error(fmt::format("{}: OCCT's reader gave no answer after {} s and was killed; check that the file is "
                             "whole (castel analyze --timeout SEC gives it longer)",
