@@ -186,21 +186,17 @@ void bench_part(benchmark::State& state, const fs::path& path) {
   }
 }
 
-// CPU seconds per iteration of every benchmark run so far, by its name ("occt_read/x.stp").
-std::map<std::string, double> seconds;
-
 // The console output with each analysis row's ratios to the readings of the same file, and
 // the summary at the end.
 class RatioReporter : public castel::bench::RunReporter {
  protected:
   void on_run(Run& r, const std::string& name, double s) override {
-    seconds[name] = s;
     const auto slash = name.find('/');
     const std::string kind = name.substr(0, slash), file = name.substr(slash + 1);
     if (kind.rfind("castel_", 0) != 0 || kind == "castel_read_model") return;
-    if (const auto a = seconds.find("occt_read/" + file); a != seconds.end() && a->second > 0)
+    if (const auto a = seconds_.find("occt_read/" + file); a != seconds_.end() && a->second > 0)
       r.counters["of_occt_read"] = s / a->second;
-    if (const auto c = seconds.find("castel_read_model/" + file); c != seconds.end() && c->second > 0)
+    if (const auto c = seconds_.find("castel_read_model/" + file); c != seconds_.end() && c->second > 0)
       r.counters["of_read_model"] = s / c->second;
   }
 
@@ -214,17 +210,17 @@ class RatioReporter : public castel::bench::RunReporter {
     double parts[3] = {0, 0, 0};
     Counts total;
     int files = 0, over = 0;
-    for (const auto& [name, b] : seconds) {
+    for (const auto& [name, b] : seconds_) {
       if (name.rfind("castel_analysis/", 0) != 0) continue;
       const std::string file = name.substr(name.find('/') + 1);
-      const auto a = seconds.find("occt_read/" + file), c = seconds.find("castel_read_model/" + file);
-      if (a == seconds.end() || c == seconds.end()) continue;
+      const auto a = seconds_.find("occt_read/" + file), c = seconds_.find("castel_read_model/" + file);
+      if (a == seconds_.end() || c == seconds_.end()) continue;
       double part[3];
       const char* part_names[3] = {"castel_knots/", "castel_seams/", "castel_chains/"};
       for (int k = 0; k < 3; ++k) {
-        const auto p = seconds.find(part_names[k] + file);
-        part[k] = p == seconds.end() ? NAN : p->second / b;
-        if (p != seconds.end()) parts[k] += p->second;
+        const auto p = seconds_.find(part_names[k] + file);
+        part[k] = p == seconds_.end() ? NAN : p->second / b;
+        if (p != seconds_.end()) parts[k] += p->second;
       }
       ++files;
       sa += a->second, sb += b, sc += c->second;

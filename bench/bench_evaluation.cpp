@@ -246,7 +246,6 @@ void check_agreement(const Case& c, const std::vector<double>& t, int order, con
 class RatioReporter : public castel::bench::RunReporter {
  protected:
   void on_run(Run& r, const std::string& name, double s) override {
-    seconds_[name] = s;
     const auto slash = name.rfind('/');
     const std::string prefix = name.substr(0, slash), library = name.substr(slash + 1);
     if (library.rfind("castel", 0) != 0 || !(s > 0)) return;
@@ -254,9 +253,6 @@ class RatioReporter : public castel::bench::RunReporter {
     if (const auto a = seconds_.find(prefix + "/occt_adaptor"); a != seconds_.end()) r.counters["x_adaptor"] = a->second / s;
     if (const auto f = seconds_.find(prefix + "/store_floor"); f != seconds_.end()) r.counters["x_floor"] = f->second / s;
   }
-
- private:
-  std::map<std::string, double> seconds_;
 };
 
 }  // namespace

@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <functional>
 #include <string>
+
+#include "castel/error.hpp"
 
 namespace castel::fuzz {
 
@@ -44,6 +47,23 @@ inline void wild_result(const std::string& what) {
 inline void refused(const char* message) {
   static const bool verbose = std::getenv("CASTEL_FUZZ_VERBOSE") != nullptr;
   if (verbose) std::fprintf(stderr, "refused: %s\n", message);
+}
+
+/// Runs f, which may refuse bad input with castel::Error only: a castel::Error is a refusal
+/// (false), any other exception a finding that names `what`. True when f returned.
+template <class F>
+bool only_castel_errors(const std::string& what, F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const castel::Error& e) {
+    refused(e.what());  // what bad input must get
+  } catch (const std::exception& e) {
+    finding(what + " threw a std::exception that is not castel::Error: " + e.what());
+  } catch (...) {
+    finding(what + " threw something that is not a std::exception");
+  }
+  return false;
 }
 
 }  // namespace castel::fuzz

@@ -30,18 +30,9 @@ void check_document(const castel::DocumentOf<D>& document) {
 }
 
 castel::Document read(const std::string& text, const char* what, bool& refused) {
-  refused = false;
-  try {
-    return castel::json::read_document(text, "<fuzz>");
-  } catch (const castel::Error& e) {
-    castel::fuzz::refused(e.what());
-    refused = true;
-  } catch (const std::exception& e) {
-    finding(std::string(what) + " threw a std::exception that is not castel::Error: " + e.what());
-  } catch (...) {
-    finding(std::string(what) + " threw something that is not a std::exception");
-  }
-  return {};
+  castel::Document document;
+  refused = !castel::fuzz::only_castel_errors(what, [&] { document = castel::json::read_document(text, "<fuzz>"); });
+  return document;
 }
 
 }  // namespace

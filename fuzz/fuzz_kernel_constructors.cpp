@@ -5,7 +5,6 @@
 // (degree <= 30, at most 200 poles) so that one input runs in well under 10 ms.
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <string>
 #include <vector>
 
@@ -30,7 +29,6 @@ namespace {
 
 using castel::fuzz::ByteReader;
 using castel::fuzz::check_curve;
-using castel::fuzz::finding;
 
 constexpr std::size_t max_poles = 200;
 constexpr int max_degree = 30;
@@ -220,17 +218,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   castel::fuzz::current_input = {data, size};
   ByteReader in(data, size);
   const std::uint8_t which = in.byte();
-  try {
+  castel::fuzz::only_castel_errors("a constructor or an accepted curve", [&] {
     if (which & 0x80)
       fuzz_one<3>(which, in);
     else
       fuzz_one<2>(which, in);
-  } catch (const castel::Error& e) {
-    castel::fuzz::refused(e.what());  // what bad input must get
-  } catch (const std::exception& e) {
-    finding(std::string("a std::exception that is not castel::Error: ") + e.what());
-  } catch (...) {
-    finding("an exception that is not a std::exception");
-  }
+  });
   return 0;
 }

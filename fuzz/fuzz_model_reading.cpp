@@ -8,7 +8,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -68,7 +67,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
   }
-  try {
+  // Anything but castel::Error escaping is a finding (an OCCT Standard_Failure castel let through?).
+  castel::fuzz::only_castel_errors("read_model, to_document or an accepted curve", [&] {
     castel::occt::ReadOptions options;
     options.heal = (data[0] & 2) == 0;
     const castel::occt::Model model = [&] {
@@ -82,13 +82,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       finding("to_document gives " + std::to_string(document.curves.size()) + " curves for " +
               std::to_string(model.curves.size()) + " model curves");
     document.resolve_wires();
-  } catch (const castel::Error& e) {
-    castel::fuzz::refused(e.what());  // a message naming the file
-  } catch (const std::exception& e) {
-    finding(std::string("a std::exception that is not castel::Error: ") + e.what());
-  } catch (...) {
-    finding("an exception that is not a std::exception (an OCCT Standard_Failure castel let through?)");
-  }
+  });
   std::filesystem::remove(path);
   return 0;
 }
