@@ -49,10 +49,9 @@ struct AnalyzeOptions {
   std::optional<std::size_t> worst;
   int comb = 0;  // teeth per knot span; 0: no comb data
   std::string html;  // --html OUT: also the HTML report (html_report.hpp)
-  InputOptions input;
+  InputOptions input;  // input.timeout: --timeout, for batch children and reading children alike
   std::size_t jobs = 0;  // 0: default_jobs()
   std::optional<std::string> shard;
-  double timeout = 600;  // seconds a batch child may take; 0: no limit
   bool child = false;  // analyse one FILE for a batch run's parent and write its result only
 };
 
@@ -187,7 +186,7 @@ FileResult child_result(const std::string& file, const AnalyzeOptions& o, ChildO
   FileResult r{file, "", nullptr, c.exit_code == 1, "", ""};
   if (c.timed_out) {
     r.notes = std::move(c.err);
-    r.error = fmt::format("no answer after {} s; killed. Raise --timeout or check the file", o.timeout);
+    r.error = fmt::format("no answer after {} s; killed. Raise --timeout or check the file", o.input.timeout);
     return r;
   }
   constexpr std::string_view error_prefix = "castel: error: ";
@@ -267,7 +266,7 @@ Action add_analyze(CLI::App& app) {
   sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
   sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
-  sub->add_option("--timeout", o->timeout,
+  sub->add_option("--timeout", o->input.timeout,
                   "seconds the reading of a STEP, IGES or BREP file may take (default 600; 0: no limit); a reader "
                   "still running then is killed and that file reported")
       ->check(positive_number("--timeout 60", true));
@@ -295,7 +294,6 @@ Action add_analyze(CLI::App& app) {
     if (files.empty()) files.push_back(CASTEL_SAMPLE_DIR "/carbody.json");
     if (o->shard) files = take_shard(std::move(files), parse_shard(*o->shard));
     if (o->child && files.size() != 1) throw Error("--child: a child analyses exactly one FILE");
-    o->input.timeout = o->timeout;  // a single file's reading child, and the --html page's
     const int required = o->fail_on.empty() ? -1 : o->fail_on[1] - '0';
     // One file read and measured in this process (for its result, and for the --html page).
     const auto measure = [&](const std::string& f) {
@@ -377,7 +375,7 @@ Action add_analyze(CLI::App& app) {
     const auto analyse = [&](std::size_t i) {
       try {
         results[i] = batch && is_occt_file(files[i])
-                         ? child_result(files[i], *o, run_self(child_arguments(files[i], *o), o->timeout))
+                         ? child_result(files[i], *o, run_self(child_arguments(files[i], *o), o->input.timeout))
                          : analyse_here(files[i]);
       } catch (const std::bad_alloc&) {
         results[i] = FileResult{files[i], "", nullptr, false, "out of memory", ""};
