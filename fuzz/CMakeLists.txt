@@ -8,7 +8,7 @@ if(TARGET castel_occt)
   list(APPEND CASTEL_FUZZ_TARGETS model_reading)
 endif()
 # Targets whose crashers (fuzz/crashers/<target>/) are fixed and so replay as regressions.
-set(CASTEL_FUZZ_FIXED_CRASHERS kernel_constructors)
+set(CASTEL_FUZZ_FIXED_CRASHERS kernel_constructors document_json)
 
 function(castel_fuzz_link target name)
   target_link_libraries(${target} PRIVATE castel::kernel castel_warnings)

@@ -203,6 +203,13 @@ void check_curve(const C& curve, const std::string& what, int order = 3) {
       if constexpr (!std::is_same_v<C, Lagrange<C::dimension>>) check_in_hull(curve.poles(), d[0], is_tame, at);
     }
   }
+  // A Bézier curve's ends are its end poles, exactly (Bezier::evaluate), however heavy the
+  // other weights.
+  if constexpr (std::is_same_v<C, Bezier<C::dimension>>) {
+    const auto& poles = curve.poles();
+    if (!(curve.evaluate(0.0) == poles.front()) || !(curve.evaluate(1.0) == poles.back()))
+      finding(what + ": a Bezier curve's end point is not its end pole");
+  }
   current_description = nullptr;
 }
 

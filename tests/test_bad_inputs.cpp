@@ -141,6 +141,12 @@ BOOST_AUTO_TEST_CASE(files_over_the_size_limits) {
   const std::string json = sparse("huge.json", (std::uintmax_t{256} << 20) + (1u << 20));
   refused(json, "257 MB is more than castel reads as a curve document (256 MB)");
   std::filesystem::remove(json);
+  const std::string csv = sparse("huge.csv", (std::uintmax_t{256} << 20) + (1u << 20));
+  const Run fit = cli({"fit", csv, "--tol", "0.01", "-o", std::string(CASTEL_TEST_TMP) + "/fit.json"});
+  BOOST_TEST(!fit.signalled);
+  BOOST_TEST(fit.code == 2);
+  BOOST_TEST(fit.err == "castel: error: " + csv + ": 257 MB is more than castel fit reads (256 MB)\n");
+  std::filesystem::remove(csv);
 #if CASTEL_TEST_WITH_OCCT
   const std::string stp = sparse("huge.stp", (std::uintmax_t{1} << 30) + (1u << 20));
   refused(stp, "1025 MB is more than castel reads (1024 MB): OCCT needs several times a file's size in memory");

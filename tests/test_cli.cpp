@@ -1314,19 +1314,22 @@ BOOST_AUTO_TEST_CASE(single_files_survive_a_crashing_reader) {
   }
 }
 
-// A single file's reader that outlives analyze's --timeout is killed and waited for.
+// A single file's reader that outlives --timeout is killed and waited for, by every command.
 BOOST_AUTO_TEST_CASE(a_single_hanging_reader_is_killed) {
-  const std::string stp = samples_dir + "carbody.stp";
-  const Run r = cli_with("analyze --timeout 1 " + stp, "CASTEL_TEST_CHILD_HANG", "1");
-  BOOST_TEST(r.code == 2);
-  const std::string said = "castel: test: child ";
-  BOOST_TEST_REQUIRE(r.err.rfind(said, 0) == 0u, r.err);
-  const pid_t pid = static_cast<pid_t>(std::stol(r.err.substr(said.size())));
-  BOOST_TEST(r.err.find("castel: error: " + stp + ": OCCT's reader gave no answer after 1 s and was killed; check "
-                        "that the file is whole (castel analyze --timeout SEC gives it longer)\n") != std::string::npos,
-             r.err);
-  BOOST_TEST(::kill(pid, 0) == -1);
-  BOOST_TEST(errno == ESRCH);
+  const std::string stp = samples_dir + "carbody.stp", out = std::string(CASTEL_TEST_TMP) + "/hung.json";
+  for (const std::string& command : {"analyze " + stp, "info " + stp, "tessellate " + stp + " --tol 0.1",
+                                     "convert " + stp + " " + out, "eval " + stp + " --curve 0 --at 0"}) {
+    const Run r = cli_with(command + " --timeout 1", "CASTEL_TEST_CHILD_HANG", "1");
+    BOOST_TEST(r.code == 2, command);
+    const std::string said = "castel: test: child ";
+    BOOST_TEST_REQUIRE(r.err.rfind(said, 0) == 0u, command << ": " << r.err);
+    const pid_t pid = static_cast<pid_t>(std::stol(r.err.substr(said.size())));
+    BOOST_TEST(r.err.find("castel: error: " + stp + ": OCCT's reader gave no answer after 1 s and was killed; "
+                          "check that the file is whole (--timeout SEC gives it longer)\n") != std::string::npos,
+               command << ": " << r.err);
+    BOOST_TEST(::kill(pid, 0) == -1, command);
+    BOOST_TEST(errno == ESRCH, command);
+  }
 }
 
 // What the reading child hands back is the model OCCT read, bit for bit: the document

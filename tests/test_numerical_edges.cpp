@@ -351,4 +351,14 @@ BOOST_AUTO_TEST_CASE(fuzzer_findings_stay_fixed) {
   const Lagrange<3> spread({6, 48, 58, 1, 8, 37, -26, 4080.25, 0.35546875}, values);
   BOOST_TEST(spread.evaluate(2540.40625)[0] == 337071215243538.56, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(spread.derivatives(2540.40625, 1)[1][0] == 716650442911.8035, boost::test_tools::tolerance(1e-2));
+  // A middle weight 1e40 times the others: the end point lost y (it was (2, 0)), as the
+  // compensated step's error term cancelled against the heavy pole's. Exact values by
+  // rational arithmetic on the same doubles: (3, 0.4) at t = 5e-41, where the middle and
+  // the first pole weigh the same, and (7/3, 11/30) at 1e-40.
+  const Bezier<2> heavy({Vec<2>{5, 0.5}, Vec<2>{1, 0.3}, Vec<2>{2, 0.5}}, {1, 1e40, 1});
+  BOOST_TEST((heavy.evaluate(1.0) == Vec<2>{2, 0.5}));
+  BOOST_TEST((heavy.derivatives(1.0, 2)[0] == Vec<2>{2, 0.5}));
+  BOOST_TEST((heavy.evaluate(0.0) == Vec<2>{5, 0.5}));
+  BOOST_TEST((heavy.evaluate(5e-41) == Vec<2>{3, 0.40000000000000002}));
+  BOOST_TEST((heavy.evaluate(1e-40) == Vec<2>{2.3333333333333335, 0.36666666666666664}));
 }

@@ -50,14 +50,18 @@ DoubleDouble ratio(DoubleDouble x, double b, double a) {
   return {q, (r + x.lo - q * y.lo) / y.hi};
 }
 
-// a <- b + alpha (a - b), a de Boor step.
+// a <- b + alpha (a - b), a de Boor step. The errors go through the same step written
+// (1 - alpha) b.e + alpha (a.e + d.lo): at alpha = 1 that is a.e + d.lo exactly, where
+// b.e + (a.e - b.e + d.lo) lost a.e + d.lo against a much larger b.e (weights 1, 1e40, 1
+// gave the wrong end point).
 template <int M>
 void affine_step(Node<M>& a, const Node<M>& b, const DoubleDouble& alpha) {
+  const double beta = 1.0 - alpha.hi;
   for (int c = 0; c < M; ++c) {
     const DoubleDouble d = dd::two_sum(a.v[c], -b.v[c]);
     const DoubleDouble m = dd::two_product(alpha.hi, d.hi);
     const DoubleDouble s = dd::two_sum(b.v[c], m.hi);
-    a.e[c] = b.e[c] + alpha.hi * (a.e[c] - b.e[c] + d.lo) + alpha.lo * d.hi + m.lo + s.lo;
+    a.e[c] = beta * b.e[c] + alpha.hi * (a.e[c] + d.lo) + alpha.lo * d.hi + m.lo + s.lo;
     a.v[c] = s.hi;
   }
 }
@@ -130,6 +134,11 @@ int scale_exponent(double largest) {
 double scaled(double x, int e) { return e == 0 ? x : std::ldexp(x, e); }
 DoubleDouble scaled(const DoubleDouble& x, int e) { return {scaled(x.hi, e), scaled(x.lo, e)}; }
 
+// A Bézier curve at t = 0 or 1 is its end pole: returned exactly, as BSpline::evaluate does
+// at a clamped end, whatever the other poles and weights (the triangle's error terms there
+// are plain sums, which a pole 1e40 times heavier than the end one leaves inexact).
+bool bezier_end(std::span<const double> u, double t) { return u.empty() && (t == 0 || t == 1); }
+
 template <int D, class Out>
 void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
            std::span<const double> w, double t, std::span<Out> out) {
@@ -146,7 +155,9 @@ void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
     for (std::size_t i = 0; i < n; ++i)
       for (int c = 0; c < D; ++c) q[i].v[c] = scaled(P[i][c], -e[c]), q[i].e[c] = 0;
     Scratch<Node<D>> h(out.size());
+    const Node<D> end = q[t == 0 ? 0 : n - 1];
     piece_derivatives<D>(p, u, q, t, std::span(&h[0], out.size()));
+    if (bezier_end(u, t)) h[0] = end;
     for (std::size_t j = 0; j < out.size(); ++j)
       for (int c = 0; c < D; ++c) store<D>(out[j], c, scaled(dd::two_sum(h[j].v[c], h[j].e[c]), e[c]));
     return;
@@ -166,7 +177,9 @@ void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
     q[i].e[D] = 0;
   }
   Scratch<Node<D + 1>> h(out.size());
+  const Node<D + 1> end = q[t == 0 ? 0 : n - 1];
   piece_derivatives<D + 1>(p, u, q, t, std::span(&h[0], out.size()));
+  if (bezier_end(u, t)) h[0] = end;  // exactly the end pole's (w P, w)
   // C^(j) = (A^(j) - sum_{i=1..j} C(j,i) w^(i) C^(j-i)) / w (The NURBS Book eq. 4.8), in
   // double-double from the compensated sums.
   const auto dd_of = [&](std::size_t j, int c) { return dd::two_sum(h[j].v[c], h[j].e[c]); };

@@ -37,6 +37,7 @@ class Bezier {
 
   /// C(t) by de Casteljau's algorithm (on homogeneous points when rational), compensated
   /// (compensated_de_boor.hpp): as accurate as in twice the precision, then rounded once.
+  /// At t = 0 and 1 it is the end pole exactly, whatever the weights.
   Vec<D> evaluate(double t, Extrapolation policy = Extrapolation::error) const;
 
   /// C(t) as the Bernstein sum in Horner-like form (nested multiplication in s = t/(1-t),

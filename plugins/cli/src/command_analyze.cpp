@@ -32,6 +32,7 @@
 #include "document_continuity.hpp"
 #include "html_report.hpp"
 #include "input.hpp"
+#include "input_options.hpp"
 #include "next_steps.hpp"
 #include "option_checks.hpp"
 
@@ -263,13 +264,9 @@ Action add_analyze(CLI::App& app) {
   sub->add_option("--html", o->html,
                   "also write a self-contained HTML page: every curve with its curvature comb, the places coloured "
                   "by the G they reach, the table worst first");
-  sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
+  add_input_options(*sub, o->input);
   sub->add_option("--jobs", o->jobs, "files analysed at once (default: the machine's cores)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
-  sub->add_option("--timeout", o->input.timeout,
-                  "seconds the reading of a STEP, IGES or BREP file may take (default 600; 0: no limit); a reader "
-                  "still running then is killed and that file reported")
-      ->check(positive_number("--timeout 60", true));
   sub->add_option("--shard", o->shard,
                   "K/N: analyse shard K of N (1 <= K <= N): of the sorted, de-duplicated files, those whose index i "
                   "(from 0) has i % N == K - 1; the N shards together take every file once");

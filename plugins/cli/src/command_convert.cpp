@@ -12,6 +12,7 @@
 #include "castel/format.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "input_options.hpp"
 #include "option_checks.hpp"
 
 namespace castel::cli {
@@ -134,7 +135,7 @@ Action add_convert(CLI::App& app) {
   sub->add_option("OUT", o->output,
                   "output curve document (.json; '-' for standard output) or STEP, IGES, BREP file")
       ->required();
-  sub->add_flag("--raw", o->input_options.raw, "read STEP and IGES without OCCT's shape healing");
+  add_input_options(*sub, o->input_options);
   auto* to = sub->add_option("--to", o->to,
                              "keep (each curve as it is: the default when IN or OUT is a STEP, IGES or BREP "
                              "file), bspline (the default between curve documents) or bezier")

@@ -12,6 +12,7 @@
 #include "castel/format.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "input_options.hpp"
 
 namespace castel::cli {
 
@@ -130,7 +131,7 @@ Action add_eval(CLI::App& app) {
       "  castel eval data/samples/lecture.json --n 5 --derivs 2 --curve hood\n"
       "  castel eval part.igs --at 0,0.5,1 --curve 12 --format csv");
   sub->add_option("FILE", o->file, "curve document (.json), STEP, IGES or BREP file")->required();
-  sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
+  add_input_options(*sub, o->input);
   auto* at = sub->add_option("--at", o->at, "parameters, comma-separated: --at 0,0.5,1")->delimiter(',');
   auto* n = sub->add_option("--n", o->n, "N parameters evenly spaced over each curve's domain, ends included")
                 ->check(CLI::Range(2, 10'000'000));

@@ -8,6 +8,7 @@
 #include "castel/format.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "input_options.hpp"
 #if CASTEL_CLI_WITH_OCCT
 #include <algorithm>
 #include <map>
@@ -126,7 +127,7 @@ Action add_info(CLI::App& app) {
       "  castel info data/samples/carbody.json\n"
       "  castel info part.stp            # curves by OCCT type, every curve, wires, unit, OCCT's messages");
   sub->add_option("FILE", *files, "curve documents (.json), STEP, IGES or BREP files")->required();
-  sub->add_flag("--raw", options->raw, "read STEP and IGES without OCCT's shape healing");
+  add_input_options(*sub, *options);
   return [files, options]() {
     std::string out;
     for (const auto& f : *files) {

@@ -16,6 +16,7 @@
 #include "castel/wire_tessellation.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "input_options.hpp"
 #include "svg_drawing.hpp"
 
 namespace castel::cli {
@@ -312,7 +313,7 @@ Action add_tessellate(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "xy", "xz", "yz", "iso"}));
   sub->add_option("--curve", c->curve, "one curve, by name or 0-based index (default: all, and the wires)");
   sub->add_option("-o,--output", c->output, "write to this file instead of standard output");
-  sub->add_flag("--raw", c->input.raw, "read STEP and IGES without OCCT's shape healing");
+  add_input_options(*sub, c->input);
   sub->footer(
       "Examples:\n"
       "  castel tessellate data/samples/lecture.json --tol 0.01\n"

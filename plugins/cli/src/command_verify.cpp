@@ -24,6 +24,7 @@
 #include "castel/occt/occt_evaluation.hpp"
 #include "commands.hpp"
 #include "input.hpp"
+#include "input_options.hpp"
 
 namespace castel::cli {
 
@@ -419,7 +420,7 @@ Action add_verify(CLI::App& app) {
       ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", o->seed, "seed of the random curves (default 1)");
   sub->add_option("--format", o->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
-  sub->add_flag("--raw", o->input.raw, "read STEP and IGES without OCCT's shape healing");
+  add_input_options(*sub, o->input);
   sub->add_option("--perturb", o->perturb, "testing: move the kernel's points by this fraction of the size")
       ->group("");  // hidden: it exists so that a test can show verify failing
   return [o]() {

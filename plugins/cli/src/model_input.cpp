@@ -38,7 +38,7 @@ occt::Model read_model_in_child(const std::string& path, const InputOptions& opt
     if (line.rfind("castel: ", 0) == 0) std::cerr << line << "\n";
   if (c.timed_out)
     throw Error(fmt::format("{}: OCCT's reader gave no answer after {} s and was killed; check that the file is "
-                            "whole (castel analyze --timeout SEC gives it longer)",
+                            "whole (--timeout SEC gives it longer)",
                             path, options.timeout));
   if (c.signal != 0)
     throw Error(path + ": OCCT's reader died of " + describe_signal(c.signal) +

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -207,6 +208,11 @@ std::variant<PointSet<2>, PointSet<3>> read_json(const std::string& path, std::i
 std::variant<PointSet<2>, PointSet<3>> read_points(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the file (missing, a directory, or unreadable)");
+  std::error_code failed;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, failed);
+  if (!failed && bytes > max_points_file_bytes)
+    throw Error(path + ": " + std::to_string(bytes >> 20) + " MB is more than castel fit reads (" +
+                std::to_string(max_points_file_bytes >> 20) + " MB)");
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot);
   std::transform(ext.begin(), ext.end(), ext.begin(),
