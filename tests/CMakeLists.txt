@@ -44,6 +44,12 @@ foreach(src ${CASTEL_TEST_SOURCES})
   if(name STREQUAL "test_draw" AND NOT TARGET castel_draw)
     continue()  # CASTEL_BUILD_DRAW is off
   endif()
+  if(CASTEL_SANITIZE AND name MATCHES "^test_cgal_(bspline|features)$")
+    # Not in the sanitizer build: their time is CGAL's exact arithmetic, instrumented at -O1
+    # (over ten minutes together); the castel code they check runs under the sanitizers in
+    # the other suites.
+    continue()
+  endif()
   add_executable(${name} ${src})
   if(name MATCHES "^test_cgal_")
     target_link_libraries(${name} PRIVATE castel::cgal)
@@ -56,7 +62,13 @@ foreach(src ${CASTEL_TEST_SOURCES})
                         castel_warnings)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
                              CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CASTEL_REAL_DATA="${CASTEL_REAL_DATA}")
-  add_test(NAME ${name} COMMAND ${name} --log_level=message)
+  set(_castel_test_args --log_level=message)
+  if(CASTEL_SANITIZE AND name STREQUAL "test_cli")
+    # The same reason: `castel verify --random 40` is CGAL's exact arithmetic (290 s under
+    # ASan, 40% of test_cli). verify_on_real_files still runs verify under the sanitizers.
+    list(APPEND _castel_test_args "--run_test=!verify_passes_and_catches_a_perturbed_kernel")
+  endif()
+  add_test(NAME ${name} COMMAND ${name} ${_castel_test_args})
 endforeach()
 
 # Links a test to the OCCT adapter where it is built, and says which in
@@ -127,9 +139,12 @@ if(TARGET castel AND TARGET test_bad_inputs)
   add_dependencies(test_bad_inputs castel)
 endif()
 
-# find_package(castel) from an installed tree, as another project would use it.
-add_test(NAME package_consumer
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+# find_package(castel) from an installed tree, as another project would use it; not under
+# the sanitizers, where an uninstrumented program would link the instrumented libraries.
+if(NOT CASTEL_SANITIZE)
+  add_test(NAME package_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+endif()
