@@ -39,10 +39,17 @@ class Lagrange {
   /// True when t is outside the domain (or NaN): evaluating there extrapolates.
   bool extrapolates(double t) const { return !domain().contains(t); }
 
-  /// p(t). Exactly values()[i] at t == nodes()[i].
+  /// p(t). Exactly values()[i] at t == nodes()[i]. Error about (5n + 5) eps Lambda_n
+  /// max |values| (Higham 2004, "The numerical stability of barycentric Lagrange
+  /// interpolation"), Lambda_n the nodes' Lebesgue constant: small for Chebyshev nodes
+  /// (below 2/pi log(n + 1) + 1), about 2^n / (e n log n) for equispaced ones.
   Vec<D> evaluate(double t, Extrapolation policy = Extrapolation::error) const;
 
   /// d[0] = p(t), d[m] = p^(m)(t) for m = 1..k; d[m] = 0 exactly for m > degree().
+  /// The m-th derivative's error is about eps sum_j |l_j^(m)(t) y_j|, its conditioning, with
+  /// no tighter a-priori bound: on 12 jittered nodes 1.4e-13, 4e-12, 1.4e-10 of the scale for
+  /// m = 1, 2, 3 (test_lagrange); on badly spread nodes far more (a cluster in [-26, 58] and a
+  /// node at 4080: the first derivative right to 1e-2, the third 20 times off).
   std::vector<Vec<D>> derivatives(double t, int k,
                                   Extrapolation policy = Extrapolation::error) const;
 
