@@ -153,3 +153,37 @@ BOOST_AUTO_TEST_CASE(degrees_past_the_fixed_loops) {
     BOOST_TEST(refined <= bound * (1 + 1e-12), "trial " << trial);
   }
 }
+
+// Equal weights other than 1 (a polynomial curve written with w = 3): the same curve, so the
+// same bound as with w = 1, through each term that takes the constant weight out of its
+// divisions (the ratio of quadratics, the planar cubic, the quarters), in 2D and 3D.
+BOOST_AUTO_TEST_CASE(equal_weights_other_than_one_give_the_same_bound) {
+  const auto weighted = []<int D>(const std::vector<Vec<D>>& poles, double w) {
+    std::vector<Vec<D + 1>> h(poles.size());
+    for (std::size_t i = 0; i < poles.size(); ++i) {
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) h[i][k] = w * poles[i][k];
+      h[i][static_cast<std::size_t>(D)] = w;
+    }
+    return h;
+  };
+  // The parabola (sagitta 1) and the S (bulges 1 / (2 sqrt 3)) of the tests above.
+  const std::vector<Vec2> parabola = {Vec2{{0, 0}}, Vec2{{1, 2}}, Vec2{{2, 0}}};
+  const std::vector<Vec2> s = {Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, -1}}, Vec2{{3, 0}}};
+  for (const double w : {1.0, 3.0, 0.25}) {
+    const auto hp = weighted.operator()<2>(parabola, w), hs = weighted.operator()<2>(s, w);
+    BOOST_TEST(chord_deviation_bound<2>(std::span<const Vec3>(hp), Vec2{{0, 0}}, Vec2{{2, 0}}) == 1.0,
+               boost::test_tools::tolerance(2e-12));
+    BOOST_TEST(chord_deviation_bound<2>(std::span<const Vec3>(hs), Vec2{{0, 0}}, Vec2{{3, 0}}) ==
+                   1 / (2 * std::sqrt(3.0)), boost::test_tools::tolerance(2e-12));
+  }
+  // Random polynomial curves of degrees 3 (twisted: no planar term) to 9 over all of [0, 1],
+  // where the quarters are tighter than the rest.
+  std::mt19937 rng(20261215);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(4 + trial % 7));
+    const auto h1 = weighted.operator()<3>(poles, 1.0), h3 = weighted.operator()<3>(poles, 3.0);
+    const double b1 = chord_deviation_bound<3>(std::span<const Vec<4>>(h1), poles.front(), poles.back());
+    const double b3 = chord_deviation_bound<3>(std::span<const Vec<4>>(h3), poles.front(), poles.back());
+    BOOST_TEST(b3 == b1, boost::test_tools::tolerance(1e-12));
+  }
+}

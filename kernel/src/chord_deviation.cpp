@@ -45,6 +45,15 @@ double largest_coordinate(const Vec<D>& v) {
 // at an end or where f'g - fg' = (a1 b0 - a0 b1) + 2 (a2 b0 - a0 b2) u + (a2 b1 - a1 b2) u^2
 // vanishes (the cubic terms cancel).
 double max_ratio(double a0, double a1, double a2, double b0, double b1, double b2) {
+  if (b1 == 0 && b2 == 0) {
+    // A constant denominator (a polynomial piece's): f's largest value over b0, one division
+    // (x / b0 is monotone in x, so this is the largest of the ratios, to the bit).
+    const auto f = [&](double u) { return a0 + u * (a1 + u * a2); };
+    double top = std::max(f(0.0), f(1.0));
+    if (const double c0 = a1 * b0, c1 = 2 * (a2 * b0); c1 != 0)
+      if (const double u = -c0 / c1; u > 0 && u < 1) top = std::max(top, f(u));
+    return b0 == 1 ? top : top / b0;
+  }
   const auto ratio = [&](double u) { return (a0 + u * (a1 + u * a2)) / (b0 + u * (b1 + u * b2)); };
   double best = std::max(ratio(0.0), ratio(1.0));
   const double c0 = a1 * b0 - a0 * b1, c1 = 2 * (a2 * b0 - a0 * b2), c2 = a2 * b1 - a1 * b2;
@@ -142,6 +151,11 @@ double max_ratio_by_quarters(std::span<const double> c, std::span<const double> 
   const std::array<double, 4> w_min = constant ? std::array<double, 4>{w[0], w[0], w[0], w[0]}
                                                : quarter_extremes<M>(w.data(), m, true);
   double best = 0;
+  if (constant) {  // one division (monotone: the largest ratio is the largest c over w)
+    if (!(w[0] > 0)) return std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < 4; ++k) best = std::max(best, c_max[k]);
+    return w[0] == 1 ? best : best / w[0];
+  }
   for (std::size_t k = 0; k < 4; ++k) {
     if (!(w_min[k] > 0)) return std::numeric_limits<double>::infinity();
     best = std::max(best, c_max[k] / w_min[k]);
@@ -157,9 +171,10 @@ double max_ratio_by_quarters(std::span<const double> c, std::span<const double> 
 // to 1e-3 of r, so that no other term could do better.
 template <int D>
 bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double w, double& bound) {
-  const double n1 = norm(r1), n2 = norm(r2), longer = std::max(n1, n2);
+  // The longer r by squares (one square root: sqrt is monotone).
+  const double m1 = dot(r1, r1), m2 = dot(r2, r2), longer = std::sqrt(std::max(m1, m2));
   if (!(longer > 0)) return false;
-  const Vec<D> e = (n1 >= n2 ? r1 : r2) / longer;
+  const Vec<D> e = (m1 >= m2 ? r1 : r2) * (1 / longer);  // one division
   const double s1 = dot(r1, e), s2 = dot(r2, e);
   const Vec<D> rest1 = r1 - s1 * e, rest2 = r2 - s2 * e;
   const double rest = std::sqrt(std::max(dot(rest1, rest1), dot(rest2, rest2)));
@@ -176,7 +191,8 @@ bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double 
     consider(q / c);
     if (q != 0) consider(a / q);
   }
-  bound = std::min(bound, (ends + top + rest) / w * (1 + 1e-12));
+  const double sum = ends + top + rest;
+  bound = std::min(bound, (w == 1 ? sum : sum / w) * (1 + 1e-12));
   return rest <= 1e-3 * longer;
 }
 
@@ -288,7 +304,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
   }
   const Vec<D> chord = B - A;
   const double length = norm(chord);
-  const Vec<D> c = length > 0 ? chord / length : chord;
+  const Vec<D> c = length > 0 ? chord * (1 / length) : chord;  // one division
   // One pass: each pole Q_i = h_i / w_i as s_i along the chord and W_i across it, in squares
   // until the end (one square root each, not one per pole).
   double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
@@ -355,7 +371,10 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
       bound = std::min(bound, max_ratio(alpha, beta - alpha + g_max, -g_max, b0, b1, b2) * (1 + 1e-12));
     const bool planar_cubic = n == 3 && w[0] == w[1] && w[1] == w[2] && w[2] == w[3] &&
                               planar_cubic_bound<D>(r_cubic[0], r_cubic[1], std::max(alpha, beta), w[0], bound);
-    if (!planar_cubic && n >= 3 && n < small && std::sqrt(bound * bound + beyond * beyond) + rounding > tighten_above) {
+    // (sqrt(bound^2 + beyond^2) + rounding > tighten_above, without the square root.)
+    const double quarters_above = tighten_above - rounding;
+    if (!planar_cubic && n >= 3 && n < small &&
+        (quarters_above < 0 || bound * bound + beyond * beyond > quarters_above * quarters_above)) {
       for (std::size_t j = 0; j + 2 <= n; ++j) {
         const double f = split_table.f[n][j];
         bern[j + 1] = (1 - f) * alpha + f * beta + std::sqrt(bern[j + 1]);
