@@ -187,3 +187,31 @@ BOOST_AUTO_TEST_CASE(equal_weights_other_than_one_give_the_same_bound) {
     BOOST_TEST(b3 == b1, boost::test_tools::tolerance(1e-12));
   }
 }
+
+// split_homogeneous: its left part is restrict_homogeneous over [0, u] bit for bit, its right
+// part restrict_homogeneous over [u, 1] to rounding, and the two meet at the curve's point;
+// degrees 1 to 20 (fixed loops and run-time ones), rational or not, u = 1 included.
+BOOST_AUTO_TEST_CASE(split_is_the_two_restrictions) {
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int p = 1 + trial % 20;
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
+    const Bezier<3> c(poles, trial % 2 ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const auto h = c.homogeneous();
+    const double u = trial % 10 == 9 ? 1.0 : 0.02 + 0.96 * unit(rng);
+    std::vector<Vec<4>> left(h.size()), right(h.size());
+    split_homogeneous<3>(std::span<const Vec<4>>(h), u, std::span<Vec<4>>(left), std::span<Vec<4>>(right));
+    BOOST_TEST((left == restrict_homogeneous<3>(std::span<const Vec<4>>(h), 0.0, u)), "trial " << trial);
+    const auto expected = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u, 1.0);
+    double size = 0;
+    for (const auto& q : h) size = std::max(size, norm(q));
+    double off = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) off = std::max(off, norm(right[i] - expected[i]));
+    BOOST_TEST(off <= 1e-13 * size, "trial " << trial);
+    BOOST_TEST(norm(right.front() - left.back()) == 0.0, "trial " << trial);
+    const Vec3 at = c.evaluate(u);
+    BOOST_TEST(distance(Vec3{{right[0][0] / right[0][3], right[0][1] / right[0][3], right[0][2] / right[0][3]}}, at) <=
+                   1e-12 * (1 + norm(at)), "trial " << trial);
+  }
+}

@@ -280,6 +280,35 @@ void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, s
 
 namespace {
 
+// restrict_into's pass at u1 (the same products in the same order), keeping the last point
+// of each level too: the right part.
+template <int D, std::size_t N>
+void split_into(std::span<const Vec<D + 1>> h, double u, Vec<D + 1>* left, Vec<D + 1>* right) {
+  const std::size_t n = N ? N : h.size() - 1;
+  std::array<Vec<D + 1>, N + 1> local;
+  Vec<D + 1>* const q = N ? local.data() : left;
+  std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n + 1), q);
+  right[n] = q[n];
+  for (std::size_t r = 1; r <= n; ++r) {
+    for (std::size_t i = n; i >= r; --i) q[i] = (1 - u) * q[i - 1] + u * q[i];
+    right[n - r] = q[n];
+  }
+  if (N) std::copy(q, q + n + 1, left);
+}
+
+}  // namespace
+
+template <int D>
+void split_homogeneous(std::span<const Vec<D + 1>> h, double u, std::span<Vec<D + 1>> left,
+                       std::span<Vec<D + 1>> right) {
+  with_degree(h.size() - 1, [&](auto degree) {
+    split_into<D, degree()>(h, u, left.data(), right.data());
+    return 0;
+  });
+}
+
+namespace {
+
 // The bound, its quarter-by-quarter term computed only where the others are above
 // `tighten_above` (it costs as much as all of them together).
 template <int D, std::size_t N>
@@ -457,6 +486,8 @@ template void restrict_homogeneous<2>(std::span<const Vec<3>>, double, double, s
 template void restrict_homogeneous<3>(std::span<const Vec<4>>, double, double, std::vector<Vec<4>>&);
 template void restrict_homogeneous<2>(std::span<const Vec<3>>, double, double, std::span<Vec<3>>);
 template void restrict_homogeneous<3>(std::span<const Vec<4>>, double, double, std::span<Vec<4>>);
+template void split_homogeneous<2>(std::span<const Vec<3>>, double, std::span<Vec<3>>, std::span<Vec<3>>);
+template void split_homogeneous<3>(std::span<const Vec<4>>, double, std::span<Vec<4>>, std::span<Vec<4>>);
 template std::vector<Vec<4>> restrict_homogeneous<3>(std::span<const Vec<4>>, double, double);
 template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&);
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);

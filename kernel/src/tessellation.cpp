@@ -232,7 +232,20 @@ struct Tessellator {
   const BezierPieces<D> bezier;
   const std::vector<Piece<D>>& pieces = bezier.list;
 
-  Tessellator(const BSpline<D>& c, const TessellationOptions& o) : curve(c), options(o), bezier(c) {}
+  // The rounding of one more de Casteljau split of a piece (n levels of convex combinations,
+  // each within 2.5 eps of the largest coordinate), taken as half the bound's own allowance
+  // (chord_deviation.hpp: 8 (n + 2) eps, which covers the piece's restriction and the trial's).
+  const double split_rounding;
+
+  Tessellator(const BSpline<D>& c, const TessellationOptions& o)
+      : curve(c), options(o), bezier(c), split_rounding(split_rounding_of(c)) {}
+
+  static double split_rounding_of(const BSpline<D>& c) {
+    double coordinate = 0;
+    for (const auto& p : c.poles())
+      for (double x : p.c) coordinate = std::max(coordinate, std::abs(x));
+    return 4.0 * (c.degree() + 2) * std::numeric_limits<double>::epsilon() * coordinate;
+  }
 
   std::size_t piece_index(double t) const {
     const auto it = std::upper_bound(pieces.begin(), pieces.end(), t,
@@ -264,10 +277,11 @@ struct Tessellator {
     Vec<D> A;
     std::size_t k;
     std::vector<Vec<D + 1>> right;
+    int chained = 0;  // the de Casteljau splits `right` is past the piece's own restriction
   };
 
   void from(double a, const Vec<D>& A, From& f) const {
-    f.a = a, f.A = A, f.k = piece_index(a);
+    f.a = a, f.A = A, f.k = piece_index(a), f.chained = 0;
     const Piece<D>& p = pieces[f.k];
     restrict_homogeneous<D>(p.h, p.local(a), 1.0, f.right);
   }
@@ -285,6 +299,11 @@ struct Tessellator {
     std::vector<Vec<D + 1>> poles;  // the parts, `size` poles each, one after the other: storage reused
     std::size_t size = 0, count = 0;
     Vec<D> B;
+    // Where the trial is one part inside f's piece, ending before the piece's end: the rest
+    // of the piece from the trial's end (the other side of the same de Casteljau split), the
+    // next From's `right` if the trial's end becomes the vertex. `rest_end` NaN otherwise.
+    std::vector<Vec<D + 1>> rest;
+    double rest_end = std::numeric_limits<double>::quiet_NaN();
     std::span<Vec<D + 1>> next() {
       if (poles.size() < (count + 1) * size) poles.resize((count + 1) * size);
       return std::span<Vec<D + 1>>(poles).subspan(count++ * size, size);
@@ -298,9 +317,16 @@ struct Tessellator {
     out.count = 0, out.size = f.right.size();
     const Piece<D>& first = pieces[f.k];
     const double ua = first.local(f.a);
+    out.rest_end = std::numeric_limits<double>::quiet_NaN();
     if (b <= first.last || f.k + 1 == pieces.size()) {
       const double v = ua < 1 ? (first.local(b) - ua) / (1 - ua) : 1.0;
-      restrict_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), 0.0, v, out.next());
+      if (b < first.last && v > 0 && v < 1) {
+        out.rest.resize(out.size);
+        split_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), v, out.next(), std::span<Vec<D + 1>>(out.rest));
+        out.rest_end = b;
+      } else {
+        restrict_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), 0.0, v, out.next());
+      }
     } else {
       std::ranges::copy(f.right, out.next().begin());
       std::size_t k = f.k + 1;
@@ -313,10 +339,12 @@ struct Tessellator {
   // Where a part's bound is over the tolerance, halving the part (up to 4 times) may show the
   // chord holds after all: the hull terms are loose on long or unevenly parametrised
   // high-degree parts.
+  // A start past chained splits adds their rounding (to the first part, which they made).
   double certify(const From& f, const Trial& t, const Vec<D>& B) const {
     double e = 0;
     for (std::size_t i = 0; i < t.count; ++i)
-      e = std::max(e, chord_deviation_bound<D>(t.part(i), f.A, B, options.tolerance, 4));
+      e = std::max(e, chord_deviation_bound<D>(t.part(i), f.A, B, options.tolerance, 4) +
+                          (i == 0 ? f.chained * split_rounding : 0.0));
     return e;
   }
 
@@ -366,6 +394,7 @@ struct Tessellator {
     std::size_t first;
   };
 
+  static constexpr int chain_depth = 8;  // the longest chain of splits before a fresh restriction
   void run(double tb, Tessellation<D>& out, double window = 0.99, const Guide* guide = nullptr) const {
     // Trials aim at the middle of the accepted window [window tol, tol].
     const double aim = 0.5 * (1 + window);
@@ -471,13 +500,24 @@ struct Tessellator {
         }
       }
       for (double b = lo > a ? lo : a + 0.5 * (hi - a); !(lo > a && e_lo <= tol);) {
+        trial.rest_end = std::numeric_limits<double>::quiet_NaN();
         b = a + 0.5 * (b - a);
         if (!(b > a)) throw Error("tolerance = " + fmt_number(tol) + ": no chord from t = " + fmt_number(a) + " holds it");
         lo = b, B_lo = vertex(b), e_lo = bound(a, f.A, b, B_lo);
       }
       if (lo < tb && predicted > 0) correction = std::clamp((lo - a) / predicted, 0.25, 4.0);
       append(lo, B_lo, e_lo);
-      from(lo, B_lo, f);
+      // The next start: the accepted trial's other side where it has one (no restriction of
+      // its own), to a chain of chain_depth splits, the piece restricted afresh otherwise
+      // (each split adds its rounding to the poles).
+      if (trial.rest_end == lo && f.chained < chain_depth) {
+        f.a = lo, f.A = B_lo;
+        f.right.swap(trial.rest);
+        trial.rest_end = std::numeric_limits<double>::quiet_NaN();
+        ++f.chained;
+      } else {
+        from(lo, B_lo, f);
+      }
     }
   }
 

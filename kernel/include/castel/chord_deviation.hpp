@@ -41,6 +41,12 @@ void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, s
 template <int D>
 void restrict_homogeneous(std::span<const Vec<D + 1>> h, double u0, double u1, std::span<Vec<D + 1>> out);
 
+/// h split at u ∈ (0, 1] (de Casteljau): `left` gets h restricted to [0, u], bit for bit
+/// what restrict_homogeneous(h, 0, u) gives, `right` h restricted to [u, 1]; both of h's size.
+template <int D>
+void split_homogeneous(std::span<const Vec<D + 1>> h, double u, std::span<Vec<D + 1>> left,
+                       std::span<Vec<D + 1>> right);
+
 /// The certified bound of the header's comment for the curve with homogeneous control points
 /// `h` (all of it) and the segment [A, B].
 template <int D>
