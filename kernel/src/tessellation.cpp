@@ -278,12 +278,14 @@ struct Tessellator {
     std::size_t k;
     std::vector<Vec<D + 1>> right;
     int chained = 0;  // the de Casteljau splits `right` is past the piece's own restriction
+    double ua = 0;    // a in the piece's own parameter (once a vertex, not once a trial)
   };
 
   void from(double a, const Vec<D>& A, From& f) const {
     f.a = a, f.A = A, f.k = piece_index(a), f.chained = 0;
     const Piece<D>& p = pieces[f.k];
-    restrict_homogeneous<D>(p.h, p.local(a), 1.0, f.right);
+    f.ua = p.local(a);
+    restrict_homogeneous<D>(p.h, f.ua, 1.0, f.right);
   }
 
   From from(double a, const Vec<D>& A) const {
@@ -316,7 +318,7 @@ struct Tessellator {
   void cut(const From& f, double b, Trial& out) const {
     out.count = 0, out.size = f.right.size();
     const Piece<D>& first = pieces[f.k];
-    const double ua = first.local(f.a);
+    const double ua = f.ua;
     out.rest_end = std::numeric_limits<double>::quiet_NaN();
     if (b <= first.last || f.k + 1 == pieces.size()) {
       const double v = ua < 1 ? (first.local(b) - ua) / (1 - ua) : 1.0;
@@ -412,8 +414,9 @@ struct Tessellator {
     // The whole run as one chord first: a bound need not grow with the chord (a fold along a
     // long chord's line deviates from it less than from a short one), and a greedy search
     // from a large curvature at the start would not find that one chord. Its middle point
-    // farther than tol from the chord rules it out at once.
-    if (const Vec<D> B = point(tb); distance_to_segment(vertex(0.5 * (ta + tb)), out.points.back(), B) <= tol) {
+    // farther than tol from the chord rules it out at once. (A retry's first run took more
+    // than this one chord, from the same start: the same test would fail again.)
+    if (const Vec<D> B = point(tb); !guide && distance_to_segment(vertex(0.5 * (ta + tb)), out.points.back(), B) <= tol) {
       cut(f, tb, trial);
       if (const double e = certify(f, trial, B); e <= tol) return append(tb, B, e);
     }
@@ -511,7 +514,7 @@ struct Tessellator {
       // its own), to a chain of chain_depth splits, the piece restricted afresh otherwise
       // (each split adds its rounding to the poles).
       if (trial.rest_end == lo && f.chained < chain_depth) {
-        f.a = lo, f.A = B_lo;
+        f.a = lo, f.A = B_lo, f.ua = pieces[f.k].local(lo);
         f.right.swap(trial.rest);
         trial.rest_end = std::numeric_limits<double>::quiet_NaN();
         ++f.chained;
