@@ -153,3 +153,65 @@ BOOST_AUTO_TEST_CASE(degrees_past_the_fixed_loops) {
     BOOST_TEST(refined <= bound * (1 + 1e-12), "trial " << trial);
   }
 }
+
+// Equal weights other than 1 (a polynomial curve written with w = 3): the same curve, so the
+// same bound as with w = 1, through each term that takes the constant weight out of its
+// divisions (the ratio of quadratics, the planar cubic, the quarters), in 2D and 3D.
+BOOST_AUTO_TEST_CASE(equal_weights_other_than_one_give_the_same_bound) {
+  const auto weighted = []<int D>(const std::vector<Vec<D>>& poles, double w) {
+    std::vector<Vec<D + 1>> h(poles.size());
+    for (std::size_t i = 0; i < poles.size(); ++i) {
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) h[i][k] = w * poles[i][k];
+      h[i][static_cast<std::size_t>(D)] = w;
+    }
+    return h;
+  };
+  // The parabola (sagitta 1) and the S (bulges 1 / (2 sqrt 3)) of the tests above.
+  const std::vector<Vec2> parabola = {Vec2{{0, 0}}, Vec2{{1, 2}}, Vec2{{2, 0}}};
+  const std::vector<Vec2> s = {Vec2{{0, 0}}, Vec2{{1, 1}}, Vec2{{2, -1}}, Vec2{{3, 0}}};
+  for (const double w : {1.0, 3.0, 0.25}) {
+    const auto hp = weighted.operator()<2>(parabola, w), hs = weighted.operator()<2>(s, w);
+    BOOST_TEST(chord_deviation_bound<2>(std::span<const Vec3>(hp), Vec2{{0, 0}}, Vec2{{2, 0}}) == 1.0,
+               boost::test_tools::tolerance(2e-12));
+    BOOST_TEST(chord_deviation_bound<2>(std::span<const Vec3>(hs), Vec2{{0, 0}}, Vec2{{3, 0}}) ==
+                   1 / (2 * std::sqrt(3.0)), boost::test_tools::tolerance(2e-12));
+  }
+  // Random polynomial curves of degrees 3 (twisted: no planar term) to 9 over all of [0, 1],
+  // where the quarters are tighter than the rest.
+  std::mt19937 rng(20261215);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(4 + trial % 7));
+    const auto h1 = weighted.operator()<3>(poles, 1.0), h3 = weighted.operator()<3>(poles, 3.0);
+    const double b1 = chord_deviation_bound<3>(std::span<const Vec<4>>(h1), poles.front(), poles.back());
+    const double b3 = chord_deviation_bound<3>(std::span<const Vec<4>>(h3), poles.front(), poles.back());
+    BOOST_TEST(b3 == b1, boost::test_tools::tolerance(1e-12));
+  }
+}
+
+// split_homogeneous: its left part is restrict_homogeneous over [0, u] bit for bit, its right
+// part restrict_homogeneous over [u, 1] to rounding, and the two meet at the curve's point;
+// degrees 1 to 20 (fixed loops and run-time ones), rational or not, u = 1 included.
+BOOST_AUTO_TEST_CASE(split_is_the_two_restrictions) {
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int p = 1 + trial % 20;
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
+    const Bezier<3> c(poles, trial % 2 ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const auto h = c.homogeneous();
+    const double u = trial % 10 == 9 ? 1.0 : 0.02 + 0.96 * unit(rng);
+    std::vector<Vec<4>> left(h.size()), right(h.size());
+    split_homogeneous<3>(std::span<const Vec<4>>(h), u, std::span<Vec<4>>(left), std::span<Vec<4>>(right));
+    BOOST_TEST((left == restrict_homogeneous<3>(std::span<const Vec<4>>(h), 0.0, u)), "trial " << trial);
+    const auto expected = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u, 1.0);
+    double size = 0;
+    for (const auto& q : h) size = std::max(size, norm(q));
+    double off = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) off = std::max(off, norm(right[i] - expected[i]));
+    BOOST_TEST(off <= 1e-13 * size, "trial " << trial);
+    BOOST_TEST(norm(right.front() - left.back()) == 0.0, "trial " << trial);
+    const Vec3 at = c.evaluate(u);
+    BOOST_TEST(distance(Vec3{{right[0][0] / right[0][3], right[0][1] / right[0][3], right[0][2] / right[0][3]}}, at) <=
+                   1e-12 * (1 + norm(at)), "trial " << trial);
+  }
+}
