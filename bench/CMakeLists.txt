@@ -26,3 +26,10 @@ find_library(CASTEL_SISL_LIBRARY NAMES sisl REQUIRED)
 add_executable(bench_evaluation bench_evaluation.cpp)
 target_link_libraries(bench_evaluation PRIVATE castel::kernel castel::occt ${CASTEL_SISL_LIBRARY} m
                       benchmark::benchmark castel_warnings)
+
+# Continuity (LocalAnalysis_CurveContinuity, TKGeomAlgo), interpolation (GeomAPI_Interpolate,
+# TKGeomAlgo) and Bézier decomposition (GeomConvert_BSplineCurveToBezierCurve, TKGeomBase)
+# against OCCT on generated curves; castel::occt links both toolkits.
+add_executable(bench_operations bench_operations.cpp)
+target_link_libraries(bench_operations PRIVATE castel::kernel castel::occt TKGeomBase TKGeomAlgo
+                      benchmark::benchmark castel_warnings)
