@@ -86,6 +86,7 @@ class BSplineEvaluator {
   double bucket_scale_;               // buckets per unit of parameter
   std::vector<int> walk_start_;       // per bucket, a piece at or before any of its parameters'
   std::vector<double> walk_;          // breaks_[k + 1], then +inf: the branchless walk's steps
+  std::vector<double> walk_lower_;    // -inf, then breaks_[k]: its check, with walk_
   int walk_steps_;
 };
 
