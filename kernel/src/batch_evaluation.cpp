@@ -159,21 +159,91 @@ void horner_derivatives(const double* c, int p, int K, int k, double centre, dou
   }
 }
 
+// The same for a fixed K = 0..3, specialised as D0 is: one homogeneous coordinate at a time,
+// so that its K + 1 running sums over the block stay in registers, every loop bound known
+// at compile time. The same operations in the same order as horner_derivatives (the rows
+// above min(K, P - j) it skips are 0 * x + 0 here), so results do not depend on the path;
+// the rational quotient rule divides once per point and multiplies by the reciprocal.
+template <int D, int M, int K, std::size_t B>
+void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
+                              const double* t, Vec<D>* out) {
+  const auto P = static_cast<std::size_t>(p);
+  double x[B];
+  for (std::size_t l = 0; l < B; ++l) x[l] = (t[l] - centre) * inverse_radius;
+  double d[K + 1][M][B];
+  for (std::size_t m = 0; m < M; ++m) {
+    double r[K + 1][B];
+    for (std::size_t l = 0; l < B; ++l) r[0][l] = c[P * M + m];
+    for (int q = 1; q <= K; ++q)
+      for (std::size_t l = 0; l < B; ++l) r[q][l] = 0;
+    for (std::size_t j = P; j-- > 0;) {
+      for (int q = K; q >= 1; --q)
+        for (std::size_t l = 0; l < B; ++l) r[q][l] = r[q][l] * x[l] + r[q - 1][l];
+      const double cj = c[j * M + m];
+      for (std::size_t l = 0; l < B; ++l) r[0][l] = r[0][l] * x[l] + cj;
+    }
+    double scale = 1;  // q! R^-q
+    for (std::size_t l = 0; l < B; ++l) d[0][m][l] = r[0][l];
+    for (int q = 1; q <= K; ++q) {
+      scale *= static_cast<double>(q) * inverse_radius;
+      for (std::size_t l = 0; l < B; ++l) d[q][m][l] = r[q][l] * scale;
+    }
+  }
+  [[maybe_unused]] double inverse_w[B];
+  // C(q, i) for q <= 3, known to the compiler (binomial is out of line).
+  [[maybe_unused]] constexpr double choose[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
+  if constexpr (M != D) {
+    // The quotient rule (The NURBS Book eq. 4.8) for orders 0..K, on the whole block.
+    for (std::size_t l = 0; l < B; ++l) inverse_w[l] = 1 / d[0][D][l];
+    for (int q = 0; q <= K; ++q)
+      for (std::size_t e = 0; e < D; ++e)
+        for (std::size_t l = 0; l < B; ++l) {
+          double v = d[q][e][l];
+          for (int i = 1; i <= q; ++i) v -= (choose[q][i] * d[i][D][l]) * d[q - i][e][l];
+          d[q][e][l] = v * inverse_w[l];
+        }
+  }
+  for (std::size_t l = 0; l < B; ++l) {
+    Vec<D>* o = out + l * stride;
+    for (int q = 0; q <= K; ++q)
+      for (std::size_t e = 0; e < D; ++e) o[q][e] = d[q][e][l];
+    if constexpr (M == D) {
+      for (std::size_t q = K + 1; q < stride; ++q) o[q] = Vec<D>{};
+    } else {
+      // Orders above the degree of a rational curve: not 0; from the K + 1 homogeneous ones.
+      for (std::size_t q = K + 1; q < stride; ++q) {
+        Vec<D> v;
+        for (std::size_t i = 1; i <= K; ++i)
+          v -= (binomial(static_cast<int>(q), static_cast<int>(i)) * d[i][D][l]) * o[q - i];
+        o[q] = v * inverse_w[l];
+      }
+    }
+  }
+}
+
+template <int D, int M, int K>
+void run_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
+                           const double* t, std::size_t n, Vec<D>* out) {
+  std::size_t i = 0;
+  for (; i + block <= n; i += block)
+    horner_derivatives_fixed<D, M, K, block>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+  for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+}
+
 template <int D, int M>
 void run_derivatives(const double* c, int p, int k, double centre, double inverse_radius, const double* t,
                      std::size_t n, Vec<D>* out) {
   const int K = std::min(k, p);
   const auto stride = static_cast<std::size_t>(k) + 1;
-  std::size_t i = 0;
-  if (K <= 3) {
-    double d[4 * M * block];
-    for (; i + block <= n; i += block)
-      horner_derivatives<D, M, block>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d);
-    for (; i < n; ++i) horner_derivatives<D, M, 1>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d);
-    return;
+  switch (K) {
+    case 0: return run_derivatives_fixed<D, M, 0>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 1: return run_derivatives_fixed<D, M, 1>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 2: return run_derivatives_fixed<D, M, 2>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 3: return run_derivatives_fixed<D, M, 3>(c, p, stride, centre, inverse_radius, t, n, out);
+    default: break;
   }
   std::vector<double> d((static_cast<std::size_t>(K) + 1) * M);
-  for (; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i)
     horner_derivatives<D, M, 1>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d.data());
 }
 
