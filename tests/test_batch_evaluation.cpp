@@ -189,6 +189,20 @@ BOOST_AUTO_TEST_CASE(parameters_outside_the_domain_follow_the_policy) {
   const std::vector<double> nan{std::numeric_limits<double>::quiet_NaN()};
   BOOST_TEST(test::error_message([&] { e.evaluate(nan, std::span(out).first(1)); }) ==
              test::error_message([&] { (void)c.evaluate(nan[0]); }));
+  // A NaN among ascending parameters (std::is_sorted would pass it) is refused, whichever
+  // side, wherever it stands in the chunk, in points and in derivatives.
+  for (std::size_t at : {std::size_t{3}, std::size_t{40}, std::size_t{299}}) {
+    std::vector<double> run(300);
+    for (std::size_t i = 0; i < run.size(); ++i) run[i] = dom.first + dom.length() * static_cast<double>(i) / 300;
+    run[at] = nan[0];
+    std::vector<Vec3> points(run.size()), ders(2 * run.size());
+    for (Side side : {Side::right, Side::left}) {
+      BOOST_TEST(test::error_message([&] { e.evaluate(run, points, Extrapolation::error, side); }) ==
+                 test::error_message([&] { (void)c.evaluate(nan[0]); }));
+      BOOST_TEST(test::error_message([&] { e.derivatives(run, 1, ders, Extrapolation::error, side); }) ==
+                 test::error_message([&] { (void)c.evaluate(nan[0]); }));
+    }
+  }
   // clamp: the end point; extend: the end polynomial, by BSpline::evaluate itself.
   e.evaluate(t, out, Extrapolation::clamp);
   BOOST_TEST(max_abs(out[1] - c.evaluate(dom.last)) <= point_bound * eps * test::pole_size(c));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -96,6 +97,31 @@ void horner_scattered(const double* const* c, int p, const double* centre, const
       for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + c[l][j * M + m];
   for (std::size_t l = 0; l < B; ++l)
     for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
+}
+
+// t[i] <= t[i + 1] throughout: sorted and free of NaN (std::is_sorted passes NaNs), so
+// that a run's end may be found by binary search. GCC 12 does not vectorise this loop
+// (a double comparison into an integer mask), so with GCC or Clang it is written in their
+// vector extension: two pairs per cmplepd, on any x86-64.
+bool ascending(std::span<const double> t) {
+  std::size_t i = 1;
+  bool up = true;
+#if defined(__GNUC__)
+  typedef double pair __attribute__((vector_size(16)));
+  typedef long long mask __attribute__((vector_size(16)));
+  mask all = {-1, -1};
+  for (; i + 4 <= t.size(); i += 4) {
+    pair a0, b0, a1, b1;
+    std::memcpy(&a0, &t[i - 1], sizeof a0);
+    std::memcpy(&b0, &t[i], sizeof b0);
+    std::memcpy(&a1, &t[i + 1], sizeof a1);
+    std::memcpy(&b1, &t[i + 2], sizeof b1);
+    all &= (a0 <= b0) & (a1 <= b1);
+  }
+  up = (all[0] & all[1]) != 0;
+#endif
+  for (; i < t.size(); ++i) up &= t[i - 1] <= t[i];
+  return up;
 }
 
 template <int D, int M>
@@ -375,8 +401,9 @@ int BSplineEvaluator<D>::locate_from(double t, int hint, Side side) const {
 
 template <int D>
 template <class Kernel>
-void BSplineEvaluator<D>::for_each_run(std::span<const double> t, std::size_t stride, std::span<Vec<D>> out,
-                                       Extrapolation policy, Side side, int k, Kernel&& kernel) const {
+void BSplineEvaluator<D>::for_each_run(std::span<const double> t, bool sorted, std::size_t stride,
+                                       std::span<Vec<D>> out, Extrapolation policy, Side side, int k,
+                                       Kernel&& kernel) const {
   const std::size_t n = t.size();
   const int last = piece_count() - 1;
   int piece = 0;
@@ -396,17 +423,25 @@ void BSplineEvaluator<D>::for_each_run(std::span<const double> t, std::size_t st
       continue;
     }
     piece = locate_from(ti, piece, side);
-    // The run of the next parameters in the same piece (and in the domain).
+    // The run of the next parameters in the same piece (and in the domain): in a sorted
+    // span (no NaN), those before the first past the piece's end, by binary search.
     const auto P = static_cast<std::size_t>(piece);
     std::size_t j = i + 1;
+    const auto next = t.begin() + static_cast<std::ptrdiff_t>(j);
     if (side == Side::right) {
       const double lo = breaks_[P];
       const double hi = piece == last ? std::nextafter(last_, std::numeric_limits<double>::infinity()) : breaks_[P + 1];
-      while (j < n && t[j] >= lo && t[j] < hi) ++j;
+      if (sorted)
+        j = static_cast<std::size_t>(std::lower_bound(next, t.end(), hi) - t.begin());
+      else
+        while (j < n && t[j] >= lo && t[j] < hi) ++j;
     } else {
       const double lo = piece == 0 ? std::nextafter(first_, -std::numeric_limits<double>::infinity()) : breaks_[P];
       const double hi = breaks_[P + 1];
-      while (j < n && t[j] > lo && t[j] <= hi) ++j;
+      if (sorted)
+        j = static_cast<std::size_t>(std::upper_bound(next, t.end(), hi) - t.begin());
+      else
+        while (j < n && t[j] > lo && t[j] <= hi) ++j;
     }
     kernel(piece, &t[i], j - i, &out[i * stride]);
     i = j;
@@ -420,8 +455,8 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
     throw Error("out: " + std::to_string(t.size()) + " points are needed (one per parameter), got " +
                 std::to_string(out.size()));
   const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
-  const auto runs = [&](std::span<const double> ts, std::span<Vec<D>> os) {
-    for_each_run(ts, 1, os, policy, side, 0, [&](int piece, const double* tp, std::size_t n, Vec<D>* o) {
+  const auto runs = [&](std::span<const double> ts, bool sorted, std::span<Vec<D>> os) {
+    for_each_run(ts, sorted, 1, os, policy, side, 0, [&](int piece, const double* tp, std::size_t n, Vec<D>* o) {
       const auto P = static_cast<std::size_t>(piece);
       const double* c = coefficients_.data() + P * per_piece;
       if (rational_)
@@ -436,8 +471,8 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
     const std::size_t n = std::min(chunk, t.size() - i0);
     const auto ts = t.subspan(i0, n);
     const auto os = out.subspan(i0, n);
-    if (std::is_sorted(ts.begin(), ts.end())) {
-      runs(ts, os);
+    if (ascending(ts)) {
+      runs(ts, true, os);
       continue;
     }
     std::size_t i = 0;
@@ -447,7 +482,7 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
       bool inside = true;
       for (std::size_t l = 0; l < block; ++l) inside = inside && ts[i + l] >= first_ && ts[i + l] <= last_;
       if (!inside) {  // the policy's path, point by point
-        runs(ts.subspan(i, block), os.subspan(i, block));
+        runs(ts.subspan(i, block), false, os.subspan(i, block));
         continue;
       }
       for (std::size_t l = 0; l < block; ++l) {
@@ -461,7 +496,7 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
       else
         horner_scattered<D, D, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
     }
-    if (i < n) runs(ts.subspan(i), os.subspan(i));
+    if (i < n) runs(ts.subspan(i), false, os.subspan(i));
   }
 }
 
@@ -474,14 +509,20 @@ void BSplineEvaluator<D>::derivatives(std::span<const double> t, int k, std::spa
     throw Error("out: " + std::to_string(t.size() * stride) + " vectors are needed (k + 1 = " +
                 std::to_string(stride) + " per parameter), got " + std::to_string(out.size()));
   const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
-  for_each_run(t, stride, out, policy, side, k, [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
+  const auto kernel = [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
     const auto P = static_cast<std::size_t>(piece);
     const double* c = coefficients_.data() + P * per_piece;
     if (rational_)
       run_derivatives<D, D + 1>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
     else
       run_derivatives<D, D>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
-  });
+  };
+  constexpr std::size_t chunk = 256;
+  for (std::size_t i0 = 0; i0 < t.size(); i0 += chunk) {
+    const std::size_t n = std::min(chunk, t.size() - i0);
+    const auto ts = t.subspan(i0, n);
+    for_each_run(ts, ascending(ts), stride, out.subspan(i0 * stride, n * stride), policy, side, k, kernel);
+  }
 }
 
 template <int D>

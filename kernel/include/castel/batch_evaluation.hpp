@@ -71,7 +71,7 @@ class BSplineEvaluator {
   int locate_from(double t, int hint, Side side) const;
   int locate_scattered(double t, Side side) const;
   template <class Kernel>
-  void for_each_run(std::span<const double> t, std::size_t stride, std::span<Vec<D>> out,
+  void for_each_run(std::span<const double> t, bool sorted, std::size_t stride, std::span<Vec<D>> out,
                     Extrapolation policy, Side side, int k, Kernel&& kernel) const;
 
   BSpline<D> curve_;
