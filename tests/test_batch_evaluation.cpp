@@ -285,3 +285,48 @@ BOOST_AUTO_TEST_CASE(bezier_curves) {
       BOOST_TEST(worst <= (rational ? rational_point_bound : point_bound), "degree " << p);
     }
 }
+
+// The AVX2 build of the kernels (where the CPU has it) and the portable SSE2 one give the
+// same results bit for bit: no FMA, the same operations in the same order on each point.
+// So the accuracy asserted above (on whichever build this machine runs) holds on both.
+BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree_bit_for_bit) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  std::mt19937 rng(2718);
+  std::size_t compared = 0, differ = 0;
+  for (int p : {1, 2, 3, 4, 5, 7, 9, 25})
+    for (bool rational : {false, true})
+      for (bool periodic : {false, true}) {
+        test::RandomBSpline options;
+        options.rational = rational;
+        options.periodic = periodic;
+        options.breaks = !periodic;
+        options.min_spans = 10;
+        options.max_spans = 20;
+        options.weights = {0.5, 2};
+        const auto c = test::random_bspline<3>(rng, p, options);
+        const BSplineEvaluator<3> e(c);
+        std::vector<double> t = test_parameters(c, rng);
+        std::vector<double> sorted = t;
+        std::sort(sorted.begin(), sorted.end());
+        for (const auto* ts : {&t, &sorted})
+          for (int k : {-1, 0, 1, 2, 3, 5}) {
+            const std::size_t per = k < 0 ? 1 : static_cast<std::size_t>(k) + 1;
+            std::vector<Vec3> sse2(ts->size() * per), avx2(ts->size() * per);
+            for (bool allow : {false, true}) {
+              detail::set_batch_evaluation_avx2(allow);
+              auto& out = allow ? avx2 : sse2;
+              if (k < 0)
+                e.evaluate(*ts, out);
+              else
+                e.derivatives(*ts, k, out);
+            }
+            for (std::size_t i = 0; i < sse2.size(); ++i) differ += !(sse2[i] == avx2[i]), ++compared;
+          }
+      }
+  detail::set_batch_evaluation_avx2(had_avx2);
+  BOOST_TEST_MESSAGE("AVX2 build " << (had_avx2 ? "runs" : "is not available") << " here; " << compared
+                                   << " vectors compared");
+  BOOST_TEST(compared > 10000u);
+  BOOST_TEST(differ == 0u);
+  BOOST_TEST(detail::batch_evaluation_avx2() == had_avx2);
+}

@@ -256,16 +256,71 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
   for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
 }
 
+// Runtime dispatch: the same kernels compiled a second time for AVX2 (4 doubles per
+// instruction) where the CPU has it. AVX2 without FMA: no contraction, the same operations
+// in the same order on each point, so both give the same results bit for bit (the test
+// checks it) and the accuracy bounds hold on either. The default build needs only SSE2.
+// Only where it measured faster (EPYC here): sorted D0 runs (cubic 2.9 -> 2.1 ns, rational
+// 6.5 -> 2.8: 4-wide division) and rational derivatives; polynomial derivatives and the
+// scattered gather measured slower in AVX2 and stay SSE2.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define CASTEL_BATCH_AVX2 1
+template <int D, int M>
+__attribute__((target("avx2"), flatten)) void run_points_avx2(const double* c, int p, double centre,
+                                                               double inverse_radius, const double* t,
+                                                               std::size_t n, Vec<D>* out) {
+  run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
+}
+template <int D, int M, int K>
+__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
+                                                                          double centre, double inverse_radius,
+                                                                          const double* t, std::size_t n, Vec<D>* out) {
+  run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+}
+#endif
+
+bool cpu_has_avx2() {
+#ifdef CASTEL_BATCH_AVX2
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+bool& avx2_on() {
+  static bool on = cpu_has_avx2();
+  return on;
+}
+
+template <int D, int M>
+void run_points_dispatched(const double* c, int p, double centre, double inverse_radius, const double* t,
+                           std::size_t n, Vec<D>* out) {
+#ifdef CASTEL_BATCH_AVX2
+  if (avx2_on()) return run_points_avx2<D, M>(c, p, centre, inverse_radius, t, n, out);
+#endif
+  run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
+}
+
+template <int D, int M, int K>
+void run_derivatives_dispatched(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
+                                const double* t, std::size_t n, Vec<D>* out) {
+#ifdef CASTEL_BATCH_AVX2
+  if (M != D && avx2_on()) return run_derivatives_fixed_avx2<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+#endif
+  run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+}
+
 template <int D, int M>
 void run_derivatives(const double* c, int p, int k, double centre, double inverse_radius, const double* t,
                      std::size_t n, Vec<D>* out) {
   const int K = std::min(k, p);
   const auto stride = static_cast<std::size_t>(k) + 1;
   switch (K) {
-    case 0: return run_derivatives_fixed<D, M, 0>(c, p, stride, centre, inverse_radius, t, n, out);
-    case 1: return run_derivatives_fixed<D, M, 1>(c, p, stride, centre, inverse_radius, t, n, out);
-    case 2: return run_derivatives_fixed<D, M, 2>(c, p, stride, centre, inverse_radius, t, n, out);
-    case 3: return run_derivatives_fixed<D, M, 3>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 0: return run_derivatives_dispatched<D, M, 0>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 1: return run_derivatives_dispatched<D, M, 1>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 2: return run_derivatives_dispatched<D, M, 2>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 3: return run_derivatives_dispatched<D, M, 3>(c, p, stride, centre, inverse_radius, t, n, out);
     default: break;
   }
   std::vector<double> d((static_cast<std::size_t>(K) + 1) * M);
@@ -460,9 +515,9 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
       const auto P = static_cast<std::size_t>(piece);
       const double* c = coefficients_.data() + P * per_piece;
       if (rational_)
-        run_points<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
+        run_points_dispatched<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
       else
-        run_points<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
+        run_points_dispatched<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
     });
   };
   // Chunks: a sorted one by runs of pieces, any other by blocks of points each in its piece.
@@ -534,5 +589,16 @@ Vec<D> BSplineEvaluator<D>::evaluate(double t, Extrapolation policy, Side side) 
 
 template class BSplineEvaluator<2>;
 template class BSplineEvaluator<3>;
+
+namespace detail {
+
+bool batch_evaluation_avx2() { return avx2_on(); }
+
+bool set_batch_evaluation_avx2(bool allowed) {
+  avx2_on() = allowed && cpu_has_avx2();
+  return avx2_on();
+}
+
+}  // namespace detail
 
 }  // namespace castel

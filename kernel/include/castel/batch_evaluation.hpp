@@ -3,7 +3,8 @@
 // coefficients at the piece's centre in the local parameter x = (t - centre) / radius,
 // x in [-1, 1]; homogeneous (w P, w) for rational curves), and each run of parameters in
 // one piece is evaluated by Horner's scheme in blocks of points that the compiler vectorises
-// (plain SSE2 on any x86-64: no -march needed).
+// (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 run where the
+// CPU has it, chosen at run time, without FMA so that the results are the same bit for bit).
 //
 // Pieces: every non-empty knot span is split into m = ceil(p / 3) equal pieces. On a piece
 // the terms |c_j x^j| then sum to at most (1 + 1/m)^p <= e^3 (below 14 for p <= 25) times
@@ -89,6 +90,17 @@ class BSplineEvaluator {
   std::vector<double> walk_lower_;    // -inf, then breaks_[k]: its check, with walk_
   int walk_steps_;
 };
+
+namespace detail {
+
+/// Whether the batch kernels run their AVX2 build (chosen once from the CPU; x86-64 with GCC
+/// or Clang) rather than the portable SSE2 one. Both give identical results.
+bool batch_evaluation_avx2();
+/// For tests: allows (where the CPU has it) or forbids the AVX2 build; returns whether it
+/// now runs. Not thread-safe against concurrent evaluation.
+bool set_batch_evaluation_avx2(bool allowed);
+
+}  // namespace detail
 
 extern template class BSplineEvaluator<2>;
 extern template class BSplineEvaluator<3>;
