@@ -83,8 +83,12 @@ void measure(const BSpline<D>& c, const std::vector<double>& t, Worst& worst) {
 }  // namespace
 
 // Random curves of degree 1..9 and 25, polynomial and rational, clamped, unclamped and
-// periodic, interior knots of every multiplicity up to breaks (degree + 1), in 2D and 3D.
+// periodic, interior knots of every multiplicity up to breaks (degree + 1), in 2D and 3D;
+// on the portable SSE2 kernels and on the AVX2 (D0: FMA) ones where the CPU has them.
 BOOST_AUTO_TEST_CASE(random_curves_match_the_compensated_reference) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  for (bool avx2 : {false, true}) {
+  if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
   std::mt19937 rng(90210);
   Worst worst;
   for (int p : {1, 2, 3, 4, 5, 6, 7, 8, 9, 25})
@@ -105,13 +109,15 @@ BOOST_AUTO_TEST_CASE(random_curves_match_the_compensated_reference) {
             measure(c, test_parameters(c, rng), worst);
           }
         }
-  BOOST_TEST_MESSAGE("worst D0 " << worst.point << " ulps, rational " << worst.rational_point
-                                 << ", derivatives 1..3 " << worst.derivative);
+  BOOST_TEST_MESSAGE((avx2 ? "AVX2" : "SSE2") << ": worst D0 " << worst.point << " ulps, rational "
+                                               << worst.rational_point << ", derivatives 1..3 " << worst.derivative);
   BOOST_TEST(worst.point <= point_bound);
   BOOST_TEST(worst.rational_point <= rational_point_bound);
   BOOST_TEST(worst.derivative <= derivative_bound);
   // The measure can fail: the batch is not the reference bit for bit on these curves.
   BOOST_TEST(worst.point > 0);
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
 }
 
 // At a break (multiplicity degree + 1) the two sides are different pieces: each side's
@@ -138,6 +144,9 @@ BOOST_AUTO_TEST_CASE(a_break_gives_each_side_its_own_piece) {
 // The result of a parameter does not depend on its neighbours: shuffled parameters give
 // the same points bit for bit, and so does the single-point call.
 BOOST_AUTO_TEST_CASE(sorted_and_unsorted_parameters_give_identical_results) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  for (bool avx2 : {false, true}) {
+  if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
   std::mt19937 rng(4242);
   for (bool rational : {false, true}) {
     test::RandomBSpline options;
@@ -168,8 +177,10 @@ BOOST_AUTO_TEST_CASE(sorted_and_unsorted_parameters_give_identical_results) {
       differ += !(e.evaluate(t[i]) == sorted_points[i]);
       for (std::size_t j = 0; j < 3; ++j) differ += !(shuffled_ders[3 * i + j] == sorted_ders[3 * order[i] + j]);
     }
-    BOOST_TEST(differ == 0u);
+    BOOST_TEST(differ == 0u, (avx2 ? "AVX2" : "SSE2") << (rational ? ", rational" : ""));
   }
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
 }
 
 // Outside the domain: the policy acts as in BSpline::evaluate, with its messages.
@@ -286,13 +297,19 @@ BOOST_AUTO_TEST_CASE(bezier_curves) {
     }
 }
 
-// The AVX2 build of the kernels (where the CPU has it) and the portable SSE2 one give the
-// same results bit for bit: no FMA, the same operations in the same order on each point.
-// So the accuracy asserted above (on whichever build this machine runs) holds on both.
-BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree_bit_for_bit) {
+// The AVX2 build of the kernels (where the CPU has it) against the portable SSE2 one:
+// derivatives bit for bit (no FMA there: the same operations in the same order on each
+// point); D0 within the point bounds of each other (FMA rounds Horner's steps once), and
+// not always equal, or FMA would not be in use.
+BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
   const bool had_avx2 = detail::batch_evaluation_avx2();
+  if (!detail::set_batch_evaluation_avx2(true)) {
+    BOOST_TEST_MESSAGE("no AVX2 on this CPU: only the SSE2 kernels run");
+    return;
+  }
   std::mt19937 rng(2718);
-  std::size_t compared = 0, differ = 0;
+  std::size_t compared = 0, derivatives_differ = 0, points_differ = 0;
+  double worst = 0;
   for (int p : {1, 2, 3, 4, 5, 7, 9, 25})
     for (bool rational : {false, true})
       for (bool periodic : {false, true}) {
@@ -305,6 +322,7 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree_bit_for_bit) {
         options.weights = {0.5, 2};
         const auto c = test::random_bspline<3>(rng, p, options);
         const BSplineEvaluator<3> e(c);
+        const double size = test::pole_size(c);
         std::vector<double> t = test_parameters(c, rng);
         std::vector<double> sorted = t;
         std::sort(sorted.begin(), sorted.end());
@@ -320,13 +338,21 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree_bit_for_bit) {
               else
                 e.derivatives(*ts, k, out);
             }
-            for (std::size_t i = 0; i < sse2.size(); ++i) differ += !(sse2[i] == avx2[i]), ++compared;
+            for (std::size_t i = 0; i < sse2.size(); ++i, ++compared) {
+              if (k >= 0) {
+                derivatives_differ += !(sse2[i] == avx2[i]);
+              } else {
+                points_differ += !(sse2[i] == avx2[i]);
+                worst = std::max(worst, max_abs(sse2[i] - avx2[i]) / (eps * size));
+              }
+            }
           }
       }
   detail::set_batch_evaluation_avx2(had_avx2);
-  BOOST_TEST_MESSAGE("AVX2 build " << (had_avx2 ? "runs" : "is not available") << " here; " << compared
-                                   << " vectors compared");
+  BOOST_TEST_MESSAGE(compared << " vectors compared; D0 differs at " << points_differ << ", by at most " << worst
+                              << " ulps of the poles' size");
   BOOST_TEST(compared > 10000u);
-  BOOST_TEST(differ == 0u);
-  BOOST_TEST(detail::batch_evaluation_avx2() == had_avx2);
+  BOOST_TEST(derivatives_differ == 0u);
+  BOOST_TEST(points_differ > 0u);
+  BOOST_TEST(worst <= 2 * rational_point_bound);
 }

@@ -257,19 +257,30 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
 }
 
 // Runtime dispatch: the same kernels compiled a second time for AVX2 (4 doubles per
-// instruction) where the CPU has it. AVX2 without FMA: no contraction, the same operations
-// in the same order on each point, so both give the same results bit for bit (the test
-// checks it) and the accuracy bounds hold on either. The default build needs only SSE2.
-// Only where it measured faster (EPYC here): sorted D0 runs (cubic 2.9 -> 2.1 ns, rational
-// 6.5 -> 2.8: 4-wide division) and rational derivatives; polynomial derivatives and the
-// scattered gather measured slower in AVX2 and stay SSE2.
+// instruction) where the CPU has it; the default build needs only SSE2. Measured here
+// (EPYC, 10^5 points in cache): sorted D0 runs cubic 2.6 -> 1.7 ns, degree 7 3.8 -> 2.3,
+// rational 5.6 -> 2.7 (4-wide division), rational D2 12.5 -> 10.6; polynomial derivatives
+// gained nothing and stay SSE2.
+// - D0 (sorted runs, scattered blocks, single points: one build for all, so that they stay
+//   identical to each other) with FMA: Horner's step acc x + c rounds once. The error bound
+//   of the header holds as it is (Higham Thm 5.1 counts two roundings per step), and the
+//   tests measure it on both builds; the two builds differ by an ulp or so.
+// - Rational derivatives without FMA: the same operations in the same order as SSE2, so
+//   the same results bit for bit.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CASTEL_BATCH_AVX2 1
 template <int D, int M>
-__attribute__((target("avx2"), flatten)) void run_points_avx2(const double* c, int p, double centre,
+__attribute__((target("avx2,fma"), flatten)) void run_points_avx2(const double* c, int p, double centre,
                                                                double inverse_radius, const double* t,
                                                                std::size_t n, Vec<D>* out) {
   run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
+}
+template <int D, int M>
+__attribute__((target("avx2,fma"), flatten)) void horner_scattered_avx2(const double* const* c, int p,
+                                                                         const double* centre,
+                                                                         const double* inverse_radius,
+                                                                         const double* t, Vec<D>* out) {
+  horner_scattered<D, M, block>(c, p, centre, inverse_radius, t, out);
 }
 template <int D, int M, int K>
 __attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
@@ -300,6 +311,15 @@ void run_points_dispatched(const double* c, int p, double centre, double inverse
   if (avx2_on()) return run_points_avx2<D, M>(c, p, centre, inverse_radius, t, n, out);
 #endif
   run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
+}
+
+template <int D, int M>
+void horner_scattered_dispatched(const double* const* c, int p, const double* centre, const double* inverse_radius,
+                                 const double* t, Vec<D>* out) {
+#ifdef CASTEL_BATCH_AVX2
+  if (avx2_on()) return horner_scattered_avx2<D, M>(c, p, centre, inverse_radius, t, out);
+#endif
+  horner_scattered<D, M, block>(c, p, centre, inverse_radius, t, out);
 }
 
 template <int D, int M, int K>
@@ -547,9 +567,9 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
         inverse_radius[l] = inverse_radii_[P];
       }
       if (rational_)
-        horner_scattered<D, D + 1, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
+        horner_scattered_dispatched<D, D + 1>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
       else
-        horner_scattered<D, D, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
+        horner_scattered_dispatched<D, D>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
     }
     if (i < n) runs(ts.subspan(i), false, os.subspan(i));
   }

@@ -4,7 +4,8 @@
 // x in [-1, 1]; homogeneous (w P, w) for rational curves), and each run of parameters in
 // one piece is evaluated by Horner's scheme in blocks of points that the compiler vectorises
 // (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 run where the
-// CPU has it, chosen at run time, without FMA so that the results are the same bit for bit).
+// CPU has it, chosen at run time: D0 with FMA, which changes the last bit now and then but
+// not the bounds below, derivatives without, bit for bit as SSE2).
 //
 // Pieces: every non-empty knot span is split into m = ceil(p / 3) equal pieces. On a piece
 // the terms |c_j x^j| then sum to at most (1 + 1/m)^p <= e^3 (below 14 for p <= 25) times
@@ -94,7 +95,9 @@ class BSplineEvaluator {
 namespace detail {
 
 /// Whether the batch kernels run their AVX2 build (chosen once from the CPU; x86-64 with GCC
-/// or Clang) rather than the portable SSE2 one. Both give identical results.
+/// or Clang) rather than the portable SSE2 one. Within either build sorted, unsorted and
+/// single-point results are identical; between them D0 may differ in the last bits (FMA),
+/// derivatives do not; both meet the accuracy bounds above.
 bool batch_evaluation_avx2();
 /// For tests: allows (where the CPU has it) or forbids the AVX2 build; returns whether it
 /// now runs. Not thread-safe against concurrent evaluation.
