@@ -171,13 +171,17 @@ BOOST_AUTO_TEST_CASE(sorted_and_unsorted_parameters_give_identical_results) {
     e.evaluate(shuffled, shuffled_points);
     e.derivatives(t, 2, sorted_ders);
     e.derivatives(shuffled, 2, shuffled_ders);
-    std::size_t differ = 0;
+    std::size_t points_differ = 0, single_differ = 0, derivatives_differ = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-      differ += !(shuffled_points[i] == sorted_points[order[i]]);
-      differ += !(e.evaluate(t[i]) == sorted_points[i]);
-      for (std::size_t j = 0; j < 3; ++j) differ += !(shuffled_ders[3 * i + j] == sorted_ders[3 * order[i] + j]);
+      points_differ += !(shuffled_points[i] == sorted_points[order[i]]);
+      single_differ += !(e.evaluate(t[i]) == sorted_points[i]);
+      for (std::size_t j = 0; j < 3; ++j)
+        derivatives_differ += !(shuffled_ders[3 * i + j] == sorted_ders[3 * order[i] + j]);
     }
-    BOOST_TEST(differ == 0u, (avx2 ? "AVX2" : "SSE2") << (rational ? ", rational" : ""));
+    const char* build = avx2 ? "AVX2" : "SSE2";
+    BOOST_TEST(points_differ == 0u, build << (rational ? ", rational" : ""));
+    BOOST_TEST(single_differ == 0u, build << (rational ? ", rational" : ""));
+    BOOST_TEST(derivatives_differ == 0u, build << (rational ? ", rational" : ""));
   }
   }
   detail::set_batch_evaluation_avx2(had_avx2);
@@ -297,10 +301,9 @@ BOOST_AUTO_TEST_CASE(bezier_curves) {
     }
 }
 
-// The AVX2 build of the kernels (where the CPU has it) against the portable SSE2 one:
-// derivatives bit for bit (no FMA there: the same operations in the same order on each
-// point); D0 within the point bounds of each other (FMA rounds Horner's steps once), and
-// not always equal, or FMA would not be in use.
+// The AVX2 + FMA build of the kernels (where the CPU has it) against the portable SSE2
+// one: within the bounds of each other (FMA rounds Horner's steps once), and not always
+// equal, or FMA would not be in use.
 BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
   const bool had_avx2 = detail::batch_evaluation_avx2();
   if (!detail::set_batch_evaluation_avx2(true)) {
@@ -309,7 +312,7 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
   }
   std::mt19937 rng(2718);
   std::size_t compared = 0, derivatives_differ = 0, points_differ = 0;
-  double worst = 0;
+  double worst_point = 0, worst_derivative = 0;
   for (int p : {1, 2, 3, 4, 5, 7, 9, 25})
     for (bool rational : {false, true})
       for (bool periodic : {false, true}) {
@@ -338,21 +341,30 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
               else
                 e.derivatives(*ts, k, out);
             }
+            // Scales: the poles' size for points, the largest |coordinate| of each order.
+            std::vector<double> scale(per, size);
+            for (std::size_t i = 0; i < sse2.size(); ++i)
+              if (i % per > 0) scale[i % per] = std::max(scale[i % per], max_abs(sse2[i]));
             for (std::size_t i = 0; i < sse2.size(); ++i, ++compared) {
-              if (k >= 0) {
-                derivatives_differ += !(sse2[i] == avx2[i]);
-              } else {
+              const double ulps = max_abs(sse2[i] - avx2[i]) / (eps * std::max(scale[i % per], 1e-300));
+              if (i % per == 0) {
                 points_differ += !(sse2[i] == avx2[i]);
-                worst = std::max(worst, max_abs(sse2[i] - avx2[i]) / (eps * size));
+                worst_point = std::max(worst_point, ulps);
+              } else {
+                derivatives_differ += !(sse2[i] == avx2[i]);
+                worst_derivative = std::max(worst_derivative, ulps);
               }
             }
           }
       }
   detail::set_batch_evaluation_avx2(had_avx2);
-  BOOST_TEST_MESSAGE(compared << " vectors compared; D0 differs at " << points_differ << ", by at most " << worst
-                              << " ulps of the poles' size");
+  BOOST_TEST_MESSAGE(compared << " vectors compared; points differ at " << points_differ << ", by at most "
+                              << worst_point << " ulps, derivatives at " << derivatives_differ << ", by at most "
+                              << worst_derivative << " ulps of their scale");
   BOOST_TEST(compared > 10000u);
-  BOOST_TEST(derivatives_differ == 0u);
   BOOST_TEST(points_differ > 0u);
-  BOOST_TEST(worst <= 2 * rational_point_bound);
+  BOOST_TEST(derivatives_differ > 0u);
+  // Each build is within its bound of the reference, so within twice of the other.
+  BOOST_TEST(worst_point <= 2 * rational_point_bound);
+  BOOST_TEST(worst_derivative <= 2 * derivative_bound);
 }

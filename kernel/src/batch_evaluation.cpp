@@ -56,9 +56,20 @@ bool piece_coefficients(int p, std::span<const double> knots, std::span<const Ve
   return finite;
 }
 
+// a b + c, rounded once (std::fma: the AVX2 build's vfmadd) or twice. Every multiply-add
+// of the kernels is written with it, so that no result depends on which products the
+// compiler would contract (it did so differently for blocks of 8 and for single points).
+template <bool Fused>
+inline double mul_add(double a, double b, double c) {
+  if constexpr (Fused)
+    return std::fma(a, b, c);
+  else
+    return a * b + c;
+}
+
 // Horner on B points of one piece: acc[m][l] = sum_j c_j x_l^j for each homogeneous
 // coordinate m, then the point (divided by w when rational).
-template <int D, int M, std::size_t B>
+template <int D, int M, std::size_t B, bool F = false>
 void horner_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                    Vec<D>* out) {
   double x[B];
@@ -70,7 +81,7 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m) {
       const double cj = c[j * M + m];
-      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + cj;
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = mul_add<F>(acc[m][l], x[l], cj);
     }
   if constexpr (M == D) {
     for (std::size_t l = 0; l < B; ++l)
@@ -83,7 +94,7 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
 
 // The same on B points each in its own piece (random parameters): coefficient c[l], centre
 // and inverse radius per point; the points' Horner chains are independent, so they overlap.
-template <int D, int M, std::size_t B>
+template <int D, int M, std::size_t B, bool F = false>
 void horner_scattered(const double* const* c, int p, const double* centre, const double* inverse_radius,
                       const double* t, Vec<D>* out) {
   double x[B];
@@ -94,7 +105,7 @@ void horner_scattered(const double* const* c, int p, const double* centre, const
     for (std::size_t l = 0; l < B; ++l) acc[m][l] = c[l][P * M + m];
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m)
-      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + c[l][j * M + m];
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = mul_add<F>(acc[m][l], x[l], c[l][j * M + m]);
   for (std::size_t l = 0; l < B; ++l)
     for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
 }
@@ -124,12 +135,12 @@ bool ascending(std::span<const double> t) {
   return up;
 }
 
-template <int D, int M>
+template <int D, int M, bool F = false>
 void run_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                 std::size_t n, Vec<D>* out) {
   std::size_t i = 0;
-  for (; i + block <= n; i += block) horner_points<D, M, block>(c, p, centre, inverse_radius, t + i, out + i);
-  for (; i < n; ++i) horner_points<D, M, 1>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i + block <= n; i += block) horner_points<D, M, block, F>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i < n; ++i) horner_points<D, M, 1, F>(c, p, centre, inverse_radius, t + i, out + i);
 }
 
 // Horner with derivatives (the Taylor shift's first K + 1 rows) on B points:
@@ -190,12 +201,15 @@ void horner_derivatives(const double* c, int p, int K, int k, double centre, dou
 // at compile time. The same operations in the same order as horner_derivatives (the rows
 // above min(K, P - j) it skips are 0 * x + 0 here), so results do not depend on the path;
 // the rational quotient rule divides once per point and multiplies by the reciprocal.
-template <int D, int M, int K, std::size_t B>
+template <int D, int M, int K, std::size_t B, bool F = false>
 void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
                               const double* t, Vec<D>* out) {
   const auto P = static_cast<std::size_t>(p);
   double x[B];
   for (std::size_t l = 0; l < B; ++l) x[l] = (t[l] - centre) * inverse_radius;
+  double scales[K + 1];  // q! R^-q
+  scales[0] = 1;
+  for (int q = 1; q <= K; ++q) scales[q] = scales[q - 1] * (static_cast<double>(q) * inverse_radius);
   double d[K + 1][M][B];
   for (std::size_t m = 0; m < M; ++m) {
     double r[K + 1][B];
@@ -204,69 +218,97 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
       for (std::size_t l = 0; l < B; ++l) r[q][l] = 0;
     for (std::size_t j = P; j-- > 0;) {
       for (int q = K; q >= 1; --q)
-        for (std::size_t l = 0; l < B; ++l) r[q][l] = r[q][l] * x[l] + r[q - 1][l];
+        for (std::size_t l = 0; l < B; ++l) r[q][l] = mul_add<F>(r[q][l], x[l], r[q - 1][l]);
       const double cj = c[j * M + m];
-      for (std::size_t l = 0; l < B; ++l) r[0][l] = r[0][l] * x[l] + cj;
+      for (std::size_t l = 0; l < B; ++l) r[0][l] = mul_add<F>(r[0][l], x[l], cj);
     }
-    double scale = 1;  // q! R^-q
+    // Polynomial: f^(q) = q! R^-q g_q now. Rational: the homogeneous g_q stay as they are.
     for (std::size_t l = 0; l < B; ++l) d[0][m][l] = r[0][l];
-    for (int q = 1; q <= K; ++q) {
-      scale *= static_cast<double>(q) * inverse_radius;
-      for (std::size_t l = 0; l < B; ++l) d[q][m][l] = r[q][l] * scale;
-    }
+    for (int q = 1; q <= K; ++q)
+      for (std::size_t l = 0; l < B; ++l) d[q][m][l] = M == D ? r[q][l] * scales[q] : r[q][l];
   }
   [[maybe_unused]] double inverse_w[B];
-  // C(q, i) for q <= 3, known to the compiler (binomial is out of line).
-  [[maybe_unused]] constexpr double choose[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
   if constexpr (M != D) {
-    // The quotient rule (The NURBS Book eq. 4.8) for orders 0..K, on the whole block.
+    // The quotient rule on Taylor coefficients (Leibniz's rule divided by q!: no binomials):
+    // f_q = (a_q - sum_{i=1..q} w_i f_{q-i}) / w_0, then f^(q) = q! R^-q f_q last. Each
+    // product's only use is then a product, a store or one subtraction, so FMA contraction
+    // (AVX2 build) is the same whatever the block size: sorted and unsorted runs agree.
     for (std::size_t l = 0; l < B; ++l) inverse_w[l] = 1 / d[0][D][l];
     for (int q = 0; q <= K; ++q)
       for (std::size_t e = 0; e < D; ++e)
         for (std::size_t l = 0; l < B; ++l) {
           double v = d[q][e][l];
-          for (int i = 1; i <= q; ++i) v -= (choose[q][i] * d[i][D][l]) * d[q - i][e][l];
+          for (int i = 1; i <= q; ++i) v = mul_add<F>(-d[i][D][l], d[q - i][e][l], v);
           d[q][e][l] = v * inverse_w[l];
         }
+    // Orders above the degree: not 0 for a rational curve; f_q = -sum_{i=1..K} w_i f_{q-i}
+    // / w_0 (the last K kept in f, by q mod 4).
+    if (stride > K + 1)
+      for (std::size_t l = 0; l < B; ++l) {
+        Vec<D> f[4];
+        for (int q = 0; q <= K; ++q)
+          for (std::size_t e = 0; e < D; ++e) f[q][e] = d[q][e][l];
+        double scale = scales[K];
+        for (std::size_t q = K + 1; q < stride; ++q) {
+          Vec<D> v;
+          for (std::size_t i = 1; i <= K; ++i)
+            for (std::size_t e = 0; e < D; ++e) v[e] = mul_add<F>(-d[i][D][l], f[(q - i) % 4][e], v[e]);
+          f[q % 4] = v * inverse_w[l];
+          scale *= static_cast<double>(q) * inverse_radius;
+          out[l * stride + q] = f[q % 4] * scale;
+        }
+      }
+    for (int q = 1; q <= K; ++q)
+      for (std::size_t e = 0; e < D; ++e)
+        for (std::size_t l = 0; l < B; ++l) d[q][e][l] *= scales[q];
   }
   for (std::size_t l = 0; l < B; ++l) {
     Vec<D>* o = out + l * stride;
+#if defined(__GNUC__)
+    // The point's (K + 1) D doubles, two a store: GCC leaves this transpose scalar, and at
+    // one store a cycle it was half of the cubic D2's time.
+    static_assert(sizeof(Vec<D>) == D * sizeof(double));
+    typedef double pair __attribute__((vector_size(16)));
+    constexpr std::size_t W = (K + 1) * D;
+    auto* bytes = reinterpret_cast<unsigned char*>(o);
+    std::size_t a = 0;
+    for (; a + 2 <= W; a += 2) {
+      const pair v = {d[a / D][a % D][l], d[(a + 1) / D][(a + 1) % D][l]};
+      std::memcpy(bytes + a * sizeof(double), &v, sizeof v);
+    }
+    if (a < W) o[a / D][a % D] = d[a / D][a % D][l];
+#else
     for (int q = 0; q <= K; ++q)
       for (std::size_t e = 0; e < D; ++e) o[q][e] = d[q][e][l];
-    if constexpr (M == D) {
+#endif
+    if constexpr (M == D)
       for (std::size_t q = K + 1; q < stride; ++q) o[q] = Vec<D>{};
-    } else {
-      // Orders above the degree of a rational curve: not 0; from the K + 1 homogeneous ones.
-      for (std::size_t q = K + 1; q < stride; ++q) {
-        Vec<D> v;
-        for (std::size_t i = 1; i <= K; ++i)
-          v -= (binomial(static_cast<int>(q), static_cast<int>(i)) * d[i][D][l]) * o[q - i];
-        o[q] = v * inverse_w[l];
-      }
-    }
   }
 }
 
-template <int D, int M, int K>
+template <int D, int M, int K, bool F = false>
 void run_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
                            const double* t, std::size_t n, Vec<D>* out) {
   std::size_t i = 0;
   for (; i + block <= n; i += block)
-    horner_derivatives_fixed<D, M, K, block>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
-  for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+    horner_derivatives_fixed<D, M, K, block, F>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+  for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1, F>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
 }
 
-// Runtime dispatch: the same kernels compiled a second time for AVX2 (4 doubles per
-// instruction) where the CPU has it; the default build needs only SSE2. Measured here
-// (EPYC, 10^5 points in cache): sorted D0 runs cubic 2.6 -> 1.7 ns, degree 7 3.8 -> 2.3,
-// rational 5.6 -> 2.7 (4-wide division), rational D2 12.5 -> 10.6; polynomial derivatives
-// gained nothing and stay SSE2.
-// - D0 (sorted runs, scattered blocks, single points: one build for all, so that they stay
-//   identical to each other) with FMA: Horner's step acc x + c rounds once. The error bound
-//   of the header holds as it is (Higham Thm 5.1 counts two roundings per step), and the
-//   tests measure it on both builds; the two builds differ by an ulp or so.
-// - Rational derivatives without FMA: the same operations in the same order as SSE2, so
-//   the same results bit for bit.
+// Runtime dispatch: the kernels compiled a second time for AVX2 and FMA (4 doubles per
+// instruction, Horner's step acc x + c rounded once) where the CPU has them; the default
+// build needs only SSE2. The error bounds of the header hold on both (Higham's Thm 5.1
+// counts two roundings a step, FMA makes one); the tests measure both. Within a build,
+// sorted runs, scattered blocks and single points must stay identical:
+// - D0 (sorted runs, scattered blocks, single points all in the AVX2 build): written
+//   acc * x + c and contracted by the compiler, its one product feeding one sum in every
+//   variant (the tests check the identity); explicit std::fma here stopped GCC 12 from
+//   vectorising the sorted run well (1.8 -> 4.5 ns).
+// - Rational derivatives: every multiply-add explicit (mul_add<true>), since contraction
+//   left to the compiler differed between blocks of 8 and single points.
+// - Polynomial derivatives stay SSE2: AVX2 with explicit FMA measured slower for them.
+// Measured here (EPYC, in cache): sorted D0 cubic 2.6 -> 1.8 ns, degree 7 3.8 -> 2.4,
+// rational 5.1 -> 2.9 (4-wide division); rational D2 17.6 -> 13.8.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CASTEL_BATCH_AVX2 1
 template <int D, int M>
@@ -283,17 +325,17 @@ __attribute__((target("avx2,fma"), flatten)) void horner_scattered_avx2(const do
   horner_scattered<D, M, block>(c, p, centre, inverse_radius, t, out);
 }
 template <int D, int M, int K>
-__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
+__attribute__((target("avx2,fma"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
                                                                           double centre, double inverse_radius,
                                                                           const double* t, std::size_t n, Vec<D>* out) {
-  run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+  run_derivatives_fixed<D, M, K, true>(c, p, stride, centre, inverse_radius, t, n, out);
 }
 #endif
 
 bool cpu_has_avx2() {
 #ifdef CASTEL_BATCH_AVX2
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
   return false;
 #endif

@@ -3,9 +3,9 @@
 // coefficients at the piece's centre in the local parameter x = (t - centre) / radius,
 // x in [-1, 1]; homogeneous (w P, w) for rational curves), and each run of parameters in
 // one piece is evaluated by Horner's scheme in blocks of points that the compiler vectorises
-// (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 run where the
-// CPU has it, chosen at run time: D0 with FMA, which changes the last bit now and then but
-// not the bounds below, derivatives without, bit for bit as SSE2).
+// (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 and FMA run
+// where the CPU has them, chosen at run time: FMA changes the last bits now and then, not
+// the bounds below).
 //
 // Pieces: every non-empty knot span is split into m = ceil(p / 3) equal pieces. On a piece
 // the terms |c_j x^j| then sum to at most (1 + 1/m)^p <= e^3 (below 14 for p <= 25) times
@@ -19,10 +19,11 @@
 // largest |coordinate| of the span's poles; measured on random curves of degree 1..9 and
 // 25, 2D and 3D, clamped, unclamped and periodic, knots of every multiplicity, at knots and
 // an ulp either side (test_batch_evaluation): at most 0.97 ulp of S (eps S, eps = 2^-52).
-// Derivatives 1..3: measured at most 9.3 ulps of the derivative's largest |coordinate| over
-// the curve. Rational curves (weights in [0.5, 2]): the quotient adds a few u of the
-// homogeneous value; measured 1.6 ulps of S. The test asserts 2, 4 and 16. BSpline::evaluate
-// is nearly correctly rounded; the batch is not, by these few ulps.
+// Derivatives 1..3: measured at most 9.3 ulps (SSE2 build), 10.2 (AVX2 + FMA build) of the
+// derivative's largest |coordinate| over the curve. Rational curves (weights in [0.5, 2]):
+// the quotient adds a few u of the homogeneous value; measured 1.7 ulps of S. The test
+// asserts 2, 4 and 16 on both builds. BSpline::evaluate is nearly correctly rounded; the
+// batch is not, by these few ulps.
 //
 // Parameters: sorted runs walk the pieces forward; any other order finds each piece by a
 // bucket table over the domain and a binary search within the bucket. Outside the domain
@@ -94,10 +95,10 @@ class BSplineEvaluator {
 
 namespace detail {
 
-/// Whether the batch kernels run their AVX2 build (chosen once from the CPU; x86-64 with GCC
+/// Whether the batch kernels run their AVX2 + FMA build (chosen once from the CPU; x86-64 with GCC
 /// or Clang) rather than the portable SSE2 one. Within either build sorted, unsorted and
-/// single-point results are identical; between them D0 may differ in the last bits (FMA),
-/// derivatives do not; both meet the accuracy bounds above.
+/// single-point results are identical; between them they may differ in the last bits (FMA);
+/// both meet the accuracy bounds above.
 bool batch_evaluation_avx2();
 /// For tests: allows (where the CPU has it) or forbids the AVX2 build; returns whether it
 /// now runs. Not thread-safe against concurrent evaluation.
