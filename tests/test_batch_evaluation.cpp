@@ -368,3 +368,32 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
   BOOST_TEST(worst_point <= 2 * rational_point_bound);
   BOOST_TEST(worst_derivative <= 2 * derivative_bound);
 }
+
+// Unsorted parameters on a curve of few pieces (a Bézier curve) are grouped by piece per
+// chunk of 256: the same points bit for bit as one at a time, both sides, both builds,
+// with the pieces' breaks among the parameters.
+BOOST_AUTO_TEST_CASE(grouped_chunks_give_the_single_point_results) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  std::mt19937 rng(1618);
+  std::size_t compared = 0, differ = 0;
+  for (bool avx2 : {false, true}) {
+    if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
+    for (int p : {2, 7, 25})
+      for (bool rational : {false, true}) {
+        const auto b = test::random_scaled_bezier<3>(rng, p, rational);
+        const BSplineEvaluator<3> e(b);
+        std::uniform_real_distribution<double> in(0, 1);
+        std::vector<double> t(700);
+        for (double& x : t) x = in(rng);
+        for (int k = 0; k <= e.piece_count(); ++k) t[static_cast<std::size_t>(40 * k)] = static_cast<double>(k) / e.piece_count();
+        for (Side side : {Side::right, Side::left}) {
+          std::vector<Vec3> out(t.size());
+          e.evaluate(t, out, Extrapolation::error, side);
+          for (std::size_t i = 0; i < t.size(); ++i, ++compared) differ += !(out[i] == e.evaluate(t[i], Extrapolation::error, side));
+        }
+      }
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
+  BOOST_TEST(compared >= 8400u);
+  BOOST_TEST(differ == 0u);
+}

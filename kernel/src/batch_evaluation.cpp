@@ -121,15 +121,18 @@ bool ascending(std::span<const double> t) {
   typedef double pair __attribute__((vector_size(16)));
   typedef long long mask __attribute__((vector_size(16)));
   mask all = {-1, -1};
-  for (; i + 4 <= t.size(); i += 4) {
-    pair a0, b0, a1, b1;
-    std::memcpy(&a0, &t[i - 1], sizeof a0);
-    std::memcpy(&b0, &t[i], sizeof b0);
-    std::memcpy(&a1, &t[i + 1], sizeof a1);
-    std::memcpy(&b1, &t[i + 2], sizeof b1);
-    all &= (a0 <= b0) & (a1 <= b1);
-  }
+  // By 32, so that unsorted parameters are told within the first few.
+  for (; i + 32 <= t.size() && (all[0] & all[1]) != 0; i += 32)
+    for (std::size_t j = i; j < i + 32; j += 4) {
+      pair a0, b0, a1, b1;
+      std::memcpy(&a0, &t[j - 1], sizeof a0);
+      std::memcpy(&b0, &t[j], sizeof b0);
+      std::memcpy(&a1, &t[j + 1], sizeof a1);
+      std::memcpy(&b1, &t[j + 2], sizeof b1);
+      all &= (a0 <= b0) & (a1 <= b1);
+    }
   up = (all[0] & all[1]) != 0;
+  if (!up) return false;
 #endif
   for (; i < t.size(); ++i) up &= t[i - 1] <= t[i];
   return up;
@@ -459,21 +462,29 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
 }
 
 template <int D>
-int BSplineEvaluator<D>::locate_scattered(double t, Side side) const {
+void BSplineEvaluator<D>::locate_scattered(const double* t, Side side, int* piece) const {
   const int last = piece_count() - 1;
   const int buckets = static_cast<int>(walk_start_.size());
-  const int q = std::clamp(static_cast<int>((t - first_) * bucket_scale_), 0, buckets - 1);
-  int k = walk_start_[static_cast<std::size_t>(q)];
+  int k[block];
+  for (std::size_t l = 0; l < block; ++l)
+    k[l] = walk_start_[static_cast<std::size_t>(std::clamp(static_cast<int>((t[l] - first_) * bucket_scale_), 0, buckets - 1))];
+  // The block's walks step by step side by side: 8 independent chains of dependent loads
+  // overlap, where one point after another waited for each chain.
+  const auto at = [&](int i) { return walk_[static_cast<std::size_t>(i)]; };
   if (side == Side::right)
-    for (int s = 0; s < walk_steps_; ++s) k += t >= walk_[static_cast<std::size_t>(k)];
+    for (int s = 0; s < walk_steps_; ++s)
+      for (std::size_t l = 0; l < block; ++l) k[l] += t[l] >= at(k[l]);
   else
-    for (int s = 0; s < walk_steps_; ++s) k += t > walk_[static_cast<std::size_t>(k)];
-  k = std::min(k, last);
-  // Branchless too: with few pieces, k == 0 and k == last are each a coin toss, and their
-  // branches were mispredicted (the degree-7 Bézier's 3 pieces ran 2.4x slower than a spline's).
-  const auto K = static_cast<std::size_t>(k);
-  const bool found = side == Side::right ? (t >= walk_lower_[K]) & (t < walk_[K]) : (t > walk_lower_[K]) & (t <= walk_[K]);
-  return found ? k : locate(t, side);
+    for (int s = 0; s < walk_steps_; ++s)
+      for (std::size_t l = 0; l < block; ++l) k[l] += t[l] > at(k[l]);
+  for (std::size_t l = 0; l < block; ++l) {
+    // Branchless too: with few pieces, k == 0 and k == last are each a coin toss, and their
+    // branches were mispredicted (the degree-7 Bézier's 3 pieces ran 2.4x slower than a spline's).
+    const auto K = static_cast<std::size_t>(std::min(k[l], last));
+    const bool found = side == Side::right ? (t[l] >= walk_lower_[K]) & (t[l] < walk_[K])
+                                           : (t[l] > walk_lower_[K]) & (t[l] <= walk_[K]);
+    piece[l] = found ? static_cast<int>(K) : locate(t[l], side);
+  }
 }
 
 template <int D>
@@ -566,6 +577,47 @@ void BSplineEvaluator<D>::for_each_run(std::span<const double> t, bool sorted, s
 }
 
 template <int D>
+bool BSplineEvaluator<D>::within(std::span<const double> t) const {
+  bool inside = true;
+  for (double x : t) inside &= (x >= first_) & (x <= last_);  // false for NaN
+  return inside;
+}
+
+// A chunk of 256 parameters of a curve of few pieces (a Bézier curve: ceil(p / 3) of
+// them), all in the domain: its points grouped by piece (a stable counting sort of their
+// indices), each group evaluated as a sorted run is, and the results put back in place.
+// Per point the same operations as the scattered blocks, so the results are the same; the
+// coefficients are read once per group, not gathered point by point.
+template <int D>
+template <class Kernel>
+void BSplineEvaluator<D>::grouped(std::span<const double> t, std::span<Vec<D>> out, Side side,
+                                  Kernel&& kernel) const {
+  constexpr std::size_t chunk = 256;
+  // The piece of t: how many inner breaks are at or before it (Side::right; before it,
+  // Side::left): exact, a few comparisons each, no search.
+  int piece[chunk] = {};
+  for (std::size_t b = 1; b + 1 < breaks_.size(); ++b) {
+    const double at = breaks_[b];
+    if (side == Side::right)
+      for (std::size_t i = 0; i < chunk; ++i) piece[i] += t[i] >= at;
+    else
+      for (std::size_t i = 0; i < chunk; ++i) piece[i] += t[i] > at;
+  }
+  std::size_t start[few_pieces + 1] = {};
+  for (std::size_t i = 0; i < chunk; ++i) ++start[static_cast<std::size_t>(piece[i]) + 1];
+  for (std::size_t k = 0; k < few_pieces; ++k) start[k + 1] += start[k];
+  std::size_t next[few_pieces], order[chunk];
+  std::copy(start, start + few_pieces, next);
+  for (std::size_t i = 0; i < chunk; ++i) order[next[static_cast<std::size_t>(piece[i])]++] = i;
+  double tg[chunk];
+  Vec<D> og[chunk];
+  for (std::size_t j = 0; j < chunk; ++j) tg[j] = t[order[j]];
+  for (std::size_t k = 0; k < static_cast<std::size_t>(piece_count()); ++k)
+    if (start[k + 1] > start[k]) kernel(k, tg + start[k], start[k + 1] - start[k], og + start[k]);
+  for (std::size_t j = 0; j < chunk; ++j) out[order[j]] = og[j];
+}
+
+template <int D>
 void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> out, Extrapolation policy,
                                    Side side) const {
   if (out.size() != t.size())
@@ -592,6 +644,16 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
       runs(ts, true, os);
       continue;
     }
+    if (static_cast<std::size_t>(piece_count()) <= few_pieces && n == chunk && within(ts)) {
+      grouped(ts, os, side, [&](std::size_t P, const double* tp, std::size_t m, Vec<D>* o) {
+        const double* c = coefficients_.data() + P * per_piece;
+        if (rational_)
+          run_points_dispatched<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, m, o);
+        else
+          run_points_dispatched<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, m, o);
+      });
+      continue;
+    }
     std::size_t i = 0;
     for (; i + block <= n; i += block) {
       const double* c[block];
@@ -602,8 +664,10 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
         runs(ts.subspan(i, block), false, os.subspan(i, block));
         continue;
       }
+      int pieces[block];
+      locate_scattered(&ts[i], side, pieces);
       for (std::size_t l = 0; l < block; ++l) {
-        const auto P = static_cast<std::size_t>(locate_scattered(ts[i + l], side));
+        const auto P = static_cast<std::size_t>(pieces[l]);
         c[l] = coefficients_.data() + P * per_piece;
         centre[l] = centres_[P];
         inverse_radius[l] = inverse_radii_[P];

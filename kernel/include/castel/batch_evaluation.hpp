@@ -26,8 +26,10 @@
 // batch is not, by these few ulps.
 //
 // Parameters: sorted runs walk the pieces forward; any other order finds each piece by a
-// bucket table over the domain and a binary search within the bucket. Outside the domain
-// the Extrapolation policy acts as in BSpline::evaluate (same errors, same messages); a
+// bucket table over the domain and a short branchless walk, then evaluates blocks of 8
+// points each in its own piece, or, on a curve of at most 9 pieces (a Bézier curve up to
+// degree 27), groups each chunk of 256 points by piece and evaluates the groups as runs.
+// Outside the domain the Extrapolation policy acts as in BSpline::evaluate (same errors, same messages); a
 // parameter that stays outside (extend on a non-periodic curve) is evaluated by
 // BSpline::derivatives itself, since the power form is only accurate for |x| <= 1.
 #pragma once
@@ -72,7 +74,11 @@ class BSplineEvaluator {
  private:
   int locate(double t, Side side) const;
   int locate_from(double t, int hint, Side side) const;
-  int locate_scattered(double t, Side side) const;
+  void locate_scattered(const double* t, Side side, int* piece) const;  // 8 points in the domain
+  bool within(std::span<const double> t) const;                         // all in the domain
+  static constexpr std::size_t few_pieces = 9;  // up to this, unsorted chunks are grouped
+  template <class Kernel>
+  void grouped(std::span<const double> t, std::span<Vec<D>> out, Side side, Kernel&& kernel) const;
   template <class Kernel>
   void for_each_run(std::span<const double> t, bool sorted, std::size_t stride, std::span<Vec<D>> out,
                     Extrapolation policy, Side side, int k, Kernel&& kernel) const;
