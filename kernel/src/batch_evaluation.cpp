@@ -309,9 +309,10 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
 //   vectorising the sorted run well (1.8 -> 4.5 ns).
 // - Rational derivatives: every multiply-add explicit (mul_add<true>), since contraction
 //   left to the compiler differed between blocks of 8 and single points.
-// - Polynomial derivatives stay SSE2: AVX2 with explicit FMA measured slower for them.
+// - Polynomial derivatives: AVX2 without FMA (explicit FMA measured slower for them), so
+//   nothing is contracted and the results are SSE2's bit for bit.
 // Measured here (EPYC, in cache): sorted D0 cubic 2.6 -> 1.8 ns, degree 7 3.8 -> 2.4,
-// rational 5.1 -> 2.9 (4-wide division); rational D2 17.6 -> 13.8.
+// rational 5.1 -> 2.9 (4-wide division); sorted D2 cubic 6.8 -> 5.1, rational 17.6 -> 13.8.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CASTEL_BATCH_AVX2 1
 template <int D, int M>
@@ -332,6 +333,14 @@ __attribute__((target("avx2,fma"), flatten)) void run_derivatives_fixed_avx2(con
                                                                           double centre, double inverse_radius,
                                                                           const double* t, std::size_t n, Vec<D>* out) {
   run_derivatives_fixed<D, M, K, true>(c, p, stride, centre, inverse_radius, t, n, out);
+}
+// Polynomial derivatives: AVX2 without FMA, nothing to contract: the SSE2 results exactly.
+template <int D, int M, int K>
+__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2_unfused(const double* c, int p,
+                                                                                  std::size_t stride, double centre,
+                                                                                  double inverse_radius, const double* t,
+                                                                                  std::size_t n, Vec<D>* out) {
+  run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 }
 #endif
 
@@ -372,6 +381,8 @@ void run_derivatives_dispatched(const double* c, int p, std::size_t stride, doub
                                 const double* t, std::size_t n, Vec<D>* out) {
 #ifdef CASTEL_BATCH_AVX2
   if (M != D && avx2_on()) return run_derivatives_fixed_avx2<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+  if (M == D && avx2_on())
+    return run_derivatives_fixed_avx2_unfused<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 #endif
   run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 }
