@@ -199,11 +199,11 @@ void horner_derivatives(const double* c, int p, int K, int k, double centre, dou
   }
 }
 
-// The same for a fixed K = 0..3, specialised as D0 is: one homogeneous coordinate at a time,
-// so that its K + 1 running sums over the block stay in registers, every loop bound known
-// at compile time. The same operations in the same order as horner_derivatives (the rows
-// above min(K, P - j) it skips are 0 * x + 0 here), so results do not depend on the path;
-// the rational quotient rule divides once per point and multiplies by the reciprocal.
+// Derivatives 0..K for a fixed K = 0..3, specialised as D0 is: g_q = g^(q) / q! of the
+// normalised piece by Horner on its own coefficients (derivative_coefficients_), one
+// homogeneous coordinate at a time so that the K + 1 running sums stay in registers, every
+// loop bound but the degree known at compile time; then f^(q) = q! R^-q g_q and, when
+// rational, the quotient rule on the block.
 template <int D, int M, int K, std::size_t B, bool F = false>
 void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
                               const double* t, Vec<D>* out) {
@@ -215,15 +215,17 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
   for (int q = 1; q <= K; ++q) scales[q] = scales[q - 1] * (static_cast<double>(q) * inverse_radius);
   double d[K + 1][M][B];
   for (std::size_t m = 0; m < M; ++m) {
+    // g_q by Horner on its own coefficients C(j + q, q) c_{j+q}, j = 0..P-q (after c in the
+    // piece's block): P - q steps each, where shifting once with all rows took K P.
     double r[K + 1][B];
-    for (std::size_t l = 0; l < B; ++l) r[0][l] = c[P * M + m];
-    for (int q = 1; q <= K; ++q)
-      for (std::size_t l = 0; l < B; ++l) r[q][l] = 0;
-    for (std::size_t j = P; j-- > 0;) {
-      for (int q = K; q >= 1; --q)
-        for (std::size_t l = 0; l < B; ++l) r[q][l] = mul_add<F>(r[q][l], x[l], r[q - 1][l]);
-      const double cj = c[j * M + m];
-      for (std::size_t l = 0; l < B; ++l) r[0][l] = mul_add<F>(r[0][l], x[l], cj);
+    const double* row = c;
+    for (std::size_t q = 0; q <= static_cast<std::size_t>(K); row += (P - q + 1) * M, ++q) {
+      const double top = row[(P - q) * M + m];
+      for (std::size_t l = 0; l < B; ++l) r[q][l] = top;
+      for (std::size_t j = P - q; j-- > 0;) {
+        const double cj = row[j * M + m];
+        for (std::size_t l = 0; l < B; ++l) r[q][l] = mul_add<F>(r[q][l], x[l], cj);
+      }
     }
     // Polynomial: f^(q) = q! R^-q g_q now. Rational: the homogeneous g_q stay as they are.
     for (std::size_t l = 0; l < B; ++l) d[0][m][l] = r[0][l];
@@ -446,6 +448,21 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
       centres_.push_back(centre);
       inverse_radii_.push_back(inverse_radius);
       breaks_.push_back(b);
+    }
+  }
+  // Per piece: its coefficients, then for q = 1..min(3, p) those of g_q, C(j + q, q) c_{j+q}
+  // (integers times c: one rounding each), for the derivative kernels. Higher orders (k > 3)
+  // use the first part only.
+  {
+    const auto P = static_cast<std::size_t>(p), M = static_cast<std::size_t>(homogeneous_);
+    const std::size_t Q = std::min<std::size_t>(3, P);
+    for (std::size_t k = 0; k + 1 < breaks_.size(); ++k) {
+      const double* c = coefficients_.data() + k * per_piece;
+      derivative_coefficients_.insert(derivative_coefficients_.end(), c, c + per_piece);
+      for (std::size_t q = 1; q <= Q; ++q)
+        for (std::size_t j = 0; j + q <= P; ++j)
+          for (std::size_t e = 0; e < M; ++e)
+            derivative_coefficients_.push_back(binomial(static_cast<int>(j + q), static_cast<int>(q)) * c[(j + q) * M + e]);
     }
   }
   const int count = piece_count();
@@ -700,10 +717,10 @@ void BSplineEvaluator<D>::derivatives(std::span<const double> t, int k, std::spa
   if (out.size() != t.size() * stride)
     throw Error("out: " + std::to_string(t.size() * stride) + " vectors are needed (k + 1 = " +
                 std::to_string(stride) + " per parameter), got " + std::to_string(out.size()));
-  const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
+  const std::size_t per_block = derivative_coefficients_.size() / static_cast<std::size_t>(piece_count());
   const auto kernel = [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
     const auto P = static_cast<std::size_t>(piece);
-    const double* c = coefficients_.data() + P * per_piece;
+    const double* c = derivative_coefficients_.data() + P * per_block;
     if (rational_)
       run_derivatives<D, D + 1>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
     else

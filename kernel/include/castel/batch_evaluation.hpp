@@ -19,7 +19,8 @@
 // largest |coordinate| of the span's poles; measured on random curves of degree 1..9 and
 // 25, 2D and 3D, clamped, unclamped and periodic, knots of every multiplicity, at knots and
 // an ulp either side (test_batch_evaluation): at most 0.97 ulp of S (eps S, eps = 2^-52).
-// Derivatives 1..3: measured at most 9.3 ulps (SSE2 build), 10.2 (AVX2 + FMA build) of the
+// Derivatives 1..3 (each by Horner on its own coefficients, C(j + q, q) c_{j+q}, rounded
+// once): measured at most 8.3 ulps (SSE2 build), 9.1 (AVX2 + FMA build) of the
 // derivative's largest |coordinate| over the curve. Rational curves (weights in [0.5, 2]):
 // the quotient adds a few u of the homogeneous value; measured 1.7 ulps of S. The test
 // asserts 2, 4 and 16 on both builds. BSpline::evaluate is nearly correctly rounded; the
@@ -91,6 +92,7 @@ class BSplineEvaluator {
   std::vector<double> breaks_;        // piece_count() + 1, strictly increasing
   std::vector<double> centres_, inverse_radii_;
   std::vector<double> coefficients_;  // piece, power j, coordinate: (p + 1) homogeneous_ per piece
+  std::vector<double> derivative_coefficients_;  // per piece: coefficients_, then g_1..g_3's
   std::vector<int> bucket_first_;     // the piece holding each bucket's left end, and one more
   double bucket_scale_;               // buckets per unit of parameter
   std::vector<int> walk_start_;       // per bucket, a piece at or before any of its parameters'
