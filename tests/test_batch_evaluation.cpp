@@ -83,8 +83,12 @@ void measure(const BSpline<D>& c, const std::vector<double>& t, Worst& worst) {
 }  // namespace
 
 // Random curves of degree 1..9 and 25, polynomial and rational, clamped, unclamped and
-// periodic, interior knots of every multiplicity up to breaks (degree + 1), in 2D and 3D.
+// periodic, interior knots of every multiplicity up to breaks (degree + 1), in 2D and 3D;
+// on the portable SSE2 kernels and on the AVX2 (D0: FMA) ones where the CPU has them.
 BOOST_AUTO_TEST_CASE(random_curves_match_the_compensated_reference) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  for (bool avx2 : {false, true}) {
+  if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
   std::mt19937 rng(90210);
   Worst worst;
   for (int p : {1, 2, 3, 4, 5, 6, 7, 8, 9, 25})
@@ -105,13 +109,15 @@ BOOST_AUTO_TEST_CASE(random_curves_match_the_compensated_reference) {
             measure(c, test_parameters(c, rng), worst);
           }
         }
-  BOOST_TEST_MESSAGE("worst D0 " << worst.point << " ulps, rational " << worst.rational_point
-                                 << ", derivatives 1..3 " << worst.derivative);
+  BOOST_TEST_MESSAGE((avx2 ? "AVX2" : "SSE2") << ": worst D0 " << worst.point << " ulps, rational "
+                                               << worst.rational_point << ", derivatives 1..3 " << worst.derivative);
   BOOST_TEST(worst.point <= point_bound);
   BOOST_TEST(worst.rational_point <= rational_point_bound);
   BOOST_TEST(worst.derivative <= derivative_bound);
   // The measure can fail: the batch is not the reference bit for bit on these curves.
   BOOST_TEST(worst.point > 0);
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
 }
 
 // At a break (multiplicity degree + 1) the two sides are different pieces: each side's
@@ -138,6 +144,9 @@ BOOST_AUTO_TEST_CASE(a_break_gives_each_side_its_own_piece) {
 // The result of a parameter does not depend on its neighbours: shuffled parameters give
 // the same points bit for bit, and so does the single-point call.
 BOOST_AUTO_TEST_CASE(sorted_and_unsorted_parameters_give_identical_results) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  for (bool avx2 : {false, true}) {
+  if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
   std::mt19937 rng(4242);
   for (bool rational : {false, true}) {
     test::RandomBSpline options;
@@ -162,14 +171,20 @@ BOOST_AUTO_TEST_CASE(sorted_and_unsorted_parameters_give_identical_results) {
     e.evaluate(shuffled, shuffled_points);
     e.derivatives(t, 2, sorted_ders);
     e.derivatives(shuffled, 2, shuffled_ders);
-    std::size_t differ = 0;
+    std::size_t points_differ = 0, single_differ = 0, derivatives_differ = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-      differ += !(shuffled_points[i] == sorted_points[order[i]]);
-      differ += !(e.evaluate(t[i]) == sorted_points[i]);
-      for (std::size_t j = 0; j < 3; ++j) differ += !(shuffled_ders[3 * i + j] == sorted_ders[3 * order[i] + j]);
+      points_differ += !(shuffled_points[i] == sorted_points[order[i]]);
+      single_differ += !(e.evaluate(t[i]) == sorted_points[i]);
+      for (std::size_t j = 0; j < 3; ++j)
+        derivatives_differ += !(shuffled_ders[3 * i + j] == sorted_ders[3 * order[i] + j]);
     }
-    BOOST_TEST(differ == 0u);
+    const char* build = avx2 ? "AVX2" : "SSE2";
+    BOOST_TEST(points_differ == 0u, build << (rational ? ", rational" : ""));
+    BOOST_TEST(single_differ == 0u, build << (rational ? ", rational" : ""));
+    BOOST_TEST(derivatives_differ == 0u, build << (rational ? ", rational" : ""));
   }
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
 }
 
 // Outside the domain: the policy acts as in BSpline::evaluate, with its messages.
@@ -189,6 +204,20 @@ BOOST_AUTO_TEST_CASE(parameters_outside_the_domain_follow_the_policy) {
   const std::vector<double> nan{std::numeric_limits<double>::quiet_NaN()};
   BOOST_TEST(test::error_message([&] { e.evaluate(nan, std::span(out).first(1)); }) ==
              test::error_message([&] { (void)c.evaluate(nan[0]); }));
+  // A NaN among ascending parameters (std::is_sorted would pass it) is refused, whichever
+  // side, wherever it stands in the chunk, in points and in derivatives.
+  for (std::size_t at : {std::size_t{3}, std::size_t{40}, std::size_t{299}}) {
+    std::vector<double> run(300);
+    for (std::size_t i = 0; i < run.size(); ++i) run[i] = dom.first + dom.length() * static_cast<double>(i) / 300;
+    run[at] = nan[0];
+    std::vector<Vec3> points(run.size()), ders(2 * run.size());
+    for (Side side : {Side::right, Side::left}) {
+      BOOST_TEST(test::error_message([&] { e.evaluate(run, points, Extrapolation::error, side); }) ==
+                 test::error_message([&] { (void)c.evaluate(nan[0]); }));
+      BOOST_TEST(test::error_message([&] { e.derivatives(run, 1, ders, Extrapolation::error, side); }) ==
+                 test::error_message([&] { (void)c.evaluate(nan[0]); }));
+    }
+  }
   // clamp: the end point; extend: the end polynomial, by BSpline::evaluate itself.
   e.evaluate(t, out, Extrapolation::clamp);
   BOOST_TEST(max_abs(out[1] - c.evaluate(dom.last)) <= point_bound * eps * test::pole_size(c));
@@ -270,4 +299,101 @@ BOOST_AUTO_TEST_CASE(bezier_curves) {
       }
       BOOST_TEST(worst <= (rational ? rational_point_bound : point_bound), "degree " << p);
     }
+}
+
+// The AVX2 + FMA build of the kernels (where the CPU has it) against the portable SSE2
+// one: within the bounds of each other (FMA rounds Horner's steps once), and not always
+// equal, or FMA would not be in use.
+BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  if (!detail::set_batch_evaluation_avx2(true)) {
+    BOOST_TEST_MESSAGE("no AVX2 on this CPU: only the SSE2 kernels run");
+    return;
+  }
+  std::mt19937 rng(2718);
+  std::size_t compared = 0, derivatives_differ = 0, points_differ = 0;
+  double worst_point = 0, worst_derivative = 0;
+  for (int p : {1, 2, 3, 4, 5, 7, 9, 25})
+    for (bool rational : {false, true})
+      for (bool periodic : {false, true}) {
+        test::RandomBSpline options;
+        options.rational = rational;
+        options.periodic = periodic;
+        options.breaks = !periodic;
+        options.min_spans = 10;
+        options.max_spans = 20;
+        options.weights = {0.5, 2};
+        const auto c = test::random_bspline<3>(rng, p, options);
+        const BSplineEvaluator<3> e(c);
+        const double size = test::pole_size(c);
+        std::vector<double> t = test_parameters(c, rng);
+        std::vector<double> sorted = t;
+        std::sort(sorted.begin(), sorted.end());
+        for (const auto* ts : {&t, &sorted})
+          for (int k : {-1, 0, 1, 2, 3, 5}) {
+            const std::size_t per = k < 0 ? 1 : static_cast<std::size_t>(k) + 1;
+            std::vector<Vec3> sse2(ts->size() * per), avx2(ts->size() * per);
+            for (bool allow : {false, true}) {
+              detail::set_batch_evaluation_avx2(allow);
+              auto& out = allow ? avx2 : sse2;
+              if (k < 0)
+                e.evaluate(*ts, out);
+              else
+                e.derivatives(*ts, k, out);
+            }
+            // Scales: the poles' size for points, the largest |coordinate| of each order.
+            std::vector<double> scale(per, size);
+            for (std::size_t i = 0; i < sse2.size(); ++i)
+              if (i % per > 0) scale[i % per] = std::max(scale[i % per], max_abs(sse2[i]));
+            for (std::size_t i = 0; i < sse2.size(); ++i, ++compared) {
+              const double ulps = max_abs(sse2[i] - avx2[i]) / (eps * std::max(scale[i % per], 1e-300));
+              if (i % per == 0) {
+                points_differ += !(sse2[i] == avx2[i]);
+                worst_point = std::max(worst_point, ulps);
+              } else {
+                derivatives_differ += !(sse2[i] == avx2[i]);
+                worst_derivative = std::max(worst_derivative, ulps);
+              }
+            }
+          }
+      }
+  detail::set_batch_evaluation_avx2(had_avx2);
+  BOOST_TEST_MESSAGE(compared << " vectors compared; points differ at " << points_differ << ", by at most "
+                              << worst_point << " ulps, derivatives at " << derivatives_differ << ", by at most "
+                              << worst_derivative << " ulps of their scale");
+  BOOST_TEST(compared > 10000u);
+  BOOST_TEST(points_differ > 0u);
+  BOOST_TEST(derivatives_differ > 0u);
+  // Each build is within its bound of the reference, so within twice of the other.
+  BOOST_TEST(worst_point <= 2 * rational_point_bound);
+  BOOST_TEST(worst_derivative <= 2 * derivative_bound);
+}
+
+// Unsorted parameters on a curve of few pieces (a Bézier curve) are grouped by piece per
+// chunk of 256: the same points bit for bit as one at a time, both sides, both builds,
+// with the pieces' breaks among the parameters.
+BOOST_AUTO_TEST_CASE(grouped_chunks_give_the_single_point_results) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  std::mt19937 rng(1618);
+  std::size_t compared = 0, differ = 0;
+  for (bool avx2 : {false, true}) {
+    if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
+    for (int p : {2, 7, 25})
+      for (bool rational : {false, true}) {
+        const auto b = test::random_scaled_bezier<3>(rng, p, rational);
+        const BSplineEvaluator<3> e(b);
+        std::uniform_real_distribution<double> in(0, 1);
+        std::vector<double> t(700);
+        for (double& x : t) x = in(rng);
+        for (int k = 0; k <= e.piece_count(); ++k) t[static_cast<std::size_t>(40 * k)] = static_cast<double>(k) / e.piece_count();
+        for (Side side : {Side::right, Side::left}) {
+          std::vector<Vec3> out(t.size());
+          e.evaluate(t, out, Extrapolation::error, side);
+          for (std::size_t i = 0; i < t.size(); ++i, ++compared) differ += !(out[i] == e.evaluate(t[i], Extrapolation::error, side));
+        }
+      }
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
+  BOOST_TEST(compared >= 8400u);
+  BOOST_TEST(differ == 0u);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -55,9 +56,20 @@ bool piece_coefficients(int p, std::span<const double> knots, std::span<const Ve
   return finite;
 }
 
+// a b + c, rounded once (std::fma: the AVX2 build's vfmadd) or twice. Every multiply-add
+// of the kernels is written with it, so that no result depends on which products the
+// compiler would contract (it did so differently for blocks of 8 and for single points).
+template <bool Fused>
+inline double mul_add(double a, double b, double c) {
+  if constexpr (Fused)
+    return std::fma(a, b, c);
+  else
+    return a * b + c;
+}
+
 // Horner on B points of one piece: acc[m][l] = sum_j c_j x_l^j for each homogeneous
 // coordinate m, then the point (divided by w when rational).
-template <int D, int M, std::size_t B>
+template <int D, int M, std::size_t B, bool F = false>
 void horner_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                    Vec<D>* out) {
   double x[B];
@@ -69,7 +81,7 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m) {
       const double cj = c[j * M + m];
-      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + cj;
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = mul_add<F>(acc[m][l], x[l], cj);
     }
   if constexpr (M == D) {
     for (std::size_t l = 0; l < B; ++l)
@@ -82,7 +94,7 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
 
 // The same on B points each in its own piece (random parameters): coefficient c[l], centre
 // and inverse radius per point; the points' Horner chains are independent, so they overlap.
-template <int D, int M, std::size_t B>
+template <int D, int M, std::size_t B, bool F = false>
 void horner_scattered(const double* const* c, int p, const double* centre, const double* inverse_radius,
                       const double* t, Vec<D>* out) {
   double x[B];
@@ -93,17 +105,45 @@ void horner_scattered(const double* const* c, int p, const double* centre, const
     for (std::size_t l = 0; l < B; ++l) acc[m][l] = c[l][P * M + m];
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m)
-      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + c[l][j * M + m];
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = mul_add<F>(acc[m][l], x[l], c[l][j * M + m]);
   for (std::size_t l = 0; l < B; ++l)
     for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
 }
 
-template <int D, int M>
+// t[i] <= t[i + 1] throughout: sorted and free of NaN (std::is_sorted passes NaNs), so
+// that a run's end may be found by binary search. GCC 12 does not vectorise this loop
+// (a double comparison into an integer mask), so with GCC or Clang it is written in their
+// vector extension: two pairs per cmplepd, on any x86-64.
+bool ascending(std::span<const double> t) {
+  std::size_t i = 1;
+  bool up = true;
+#if defined(__GNUC__)
+  typedef double pair __attribute__((vector_size(16)));
+  typedef long long mask __attribute__((vector_size(16)));
+  mask all = {-1, -1};
+  // By 32, so that unsorted parameters are told within the first few.
+  for (; i + 32 <= t.size() && (all[0] & all[1]) != 0; i += 32)
+    for (std::size_t j = i; j < i + 32; j += 4) {
+      pair a0, b0, a1, b1;
+      std::memcpy(&a0, &t[j - 1], sizeof a0);
+      std::memcpy(&b0, &t[j], sizeof b0);
+      std::memcpy(&a1, &t[j + 1], sizeof a1);
+      std::memcpy(&b1, &t[j + 2], sizeof b1);
+      all &= (a0 <= b0) & (a1 <= b1);
+    }
+  up = (all[0] & all[1]) != 0;
+  if (!up) return false;
+#endif
+  for (; i < t.size(); ++i) up &= t[i - 1] <= t[i];
+  return up;
+}
+
+template <int D, int M, bool F = false>
 void run_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                 std::size_t n, Vec<D>* out) {
   std::size_t i = 0;
-  for (; i + block <= n; i += block) horner_points<D, M, block>(c, p, centre, inverse_radius, t + i, out + i);
-  for (; i < n; ++i) horner_points<D, M, 1>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i + block <= n; i += block) horner_points<D, M, block, F>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i < n; ++i) horner_points<D, M, 1, F>(c, p, centre, inverse_radius, t + i, out + i);
 }
 
 // Horner with derivatives (the Taylor shift's first K + 1 rows) on B points:
@@ -159,21 +199,210 @@ void horner_derivatives(const double* c, int p, int K, int k, double centre, dou
   }
 }
 
+// Derivatives 0..K for a fixed K = 0..3, specialised as D0 is: g_q = g^(q) / q! of the
+// normalised piece by Horner on its own coefficients (derivative_coefficients_), one
+// homogeneous coordinate at a time so that the K + 1 running sums stay in registers, every
+// loop bound but the degree known at compile time; then f^(q) = q! R^-q g_q and, when
+// rational, the quotient rule on the block.
+template <int D, int M, int K, std::size_t B, bool F = false>
+void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
+                              const double* t, Vec<D>* out) {
+  const auto P = static_cast<std::size_t>(p);
+  double x[B];
+  for (std::size_t l = 0; l < B; ++l) x[l] = (t[l] - centre) * inverse_radius;
+  double scales[K + 1];  // q! R^-q
+  scales[0] = 1;
+  for (int q = 1; q <= K; ++q) scales[q] = scales[q - 1] * (static_cast<double>(q) * inverse_radius);
+  double d[K + 1][M][B];
+  for (std::size_t m = 0; m < M; ++m) {
+    // g_q by Horner on its own coefficients C(j + q, q) c_{j+q}, j = 0..P-q (after c in the
+    // piece's block): P - q steps each, where shifting once with all rows took K P.
+    double r[K + 1][B];
+    const double* row = c;
+    for (std::size_t q = 0; q <= static_cast<std::size_t>(K); row += (P - q + 1) * M, ++q) {
+      const double top = row[(P - q) * M + m];
+      for (std::size_t l = 0; l < B; ++l) r[q][l] = top;
+      for (std::size_t j = P - q; j-- > 0;) {
+        const double cj = row[j * M + m];
+        for (std::size_t l = 0; l < B; ++l) r[q][l] = mul_add<F>(r[q][l], x[l], cj);
+      }
+    }
+    // Polynomial: f^(q) = q! R^-q g_q now. Rational: the homogeneous g_q stay as they are.
+    for (std::size_t l = 0; l < B; ++l) d[0][m][l] = r[0][l];
+    for (int q = 1; q <= K; ++q)
+      for (std::size_t l = 0; l < B; ++l) d[q][m][l] = M == D ? r[q][l] * scales[q] : r[q][l];
+  }
+  [[maybe_unused]] double inverse_w[B];
+  if constexpr (M != D) {
+    // The quotient rule on Taylor coefficients (Leibniz's rule divided by q!: no binomials):
+    // f_q = (a_q - sum_{i=1..q} w_i f_{q-i}) / w_0, then f^(q) = q! R^-q f_q last. Each
+    // product's only use is then a product, a store or one subtraction, so FMA contraction
+    // (AVX2 build) is the same whatever the block size: sorted and unsorted runs agree.
+    for (std::size_t l = 0; l < B; ++l) inverse_w[l] = 1 / d[0][D][l];
+    for (int q = 0; q <= K; ++q)
+      for (std::size_t e = 0; e < D; ++e)
+        for (std::size_t l = 0; l < B; ++l) {
+          double v = d[q][e][l];
+          for (int i = 1; i <= q; ++i) v = mul_add<F>(-d[i][D][l], d[q - i][e][l], v);
+          d[q][e][l] = v * inverse_w[l];
+        }
+    // Orders above the degree: not 0 for a rational curve; f_q = -sum_{i=1..K} w_i f_{q-i}
+    // / w_0 (the last K kept in f, by q mod 4).
+    if (stride > K + 1)
+      for (std::size_t l = 0; l < B; ++l) {
+        Vec<D> f[4];
+        for (int q = 0; q <= K; ++q)
+          for (std::size_t e = 0; e < D; ++e) f[q][e] = d[q][e][l];
+        double scale = scales[K];
+        for (std::size_t q = K + 1; q < stride; ++q) {
+          Vec<D> v;
+          for (std::size_t i = 1; i <= K; ++i)
+            for (std::size_t e = 0; e < D; ++e) v[e] = mul_add<F>(-d[i][D][l], f[(q - i) % 4][e], v[e]);
+          f[q % 4] = v * inverse_w[l];
+          scale *= static_cast<double>(q) * inverse_radius;
+          out[l * stride + q] = f[q % 4] * scale;
+        }
+      }
+    for (int q = 1; q <= K; ++q)
+      for (std::size_t e = 0; e < D; ++e)
+        for (std::size_t l = 0; l < B; ++l) d[q][e][l] *= scales[q];
+  }
+  for (std::size_t l = 0; l < B; ++l) {
+    Vec<D>* o = out + l * stride;
+#if defined(__GNUC__)
+    // The point's (K + 1) D doubles, two a store: GCC leaves this transpose scalar, and at
+    // one store a cycle it was half of the cubic D2's time.
+    static_assert(sizeof(Vec<D>) == D * sizeof(double));
+    typedef double pair __attribute__((vector_size(16)));
+    constexpr std::size_t W = (K + 1) * D;
+    auto* bytes = reinterpret_cast<unsigned char*>(o);
+    std::size_t a = 0;
+    for (; a + 2 <= W; a += 2) {
+      const pair v = {d[a / D][a % D][l], d[(a + 1) / D][(a + 1) % D][l]};
+      std::memcpy(bytes + a * sizeof(double), &v, sizeof v);
+    }
+    if (a < W) o[a / D][a % D] = d[a / D][a % D][l];
+#else
+    for (int q = 0; q <= K; ++q)
+      for (std::size_t e = 0; e < D; ++e) o[q][e] = d[q][e][l];
+#endif
+    if constexpr (M == D)
+      for (std::size_t q = K + 1; q < stride; ++q) o[q] = Vec<D>{};
+  }
+}
+
+template <int D, int M, int K, bool F = false>
+void run_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
+                           const double* t, std::size_t n, Vec<D>* out) {
+  std::size_t i = 0;
+  for (; i + block <= n; i += block)
+    horner_derivatives_fixed<D, M, K, block, F>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+  for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1, F>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+}
+
+// Runtime dispatch: the kernels compiled a second time for AVX2 and FMA (4 doubles per
+// instruction, Horner's step acc x + c rounded once) where the CPU has them; the default
+// build needs only SSE2. The error bounds of the header hold on both (Higham's Thm 5.1
+// counts two roundings a step, FMA makes one); the tests measure both. Within a build,
+// sorted runs, scattered blocks and single points must stay identical:
+// - D0 (sorted runs, scattered blocks, single points all in the AVX2 build): written
+//   acc * x + c and contracted by the compiler, its one product feeding one sum in every
+//   variant (the tests check the identity); explicit std::fma here stopped GCC 12 from
+//   vectorising the sorted run well (1.8 -> 4.5 ns).
+// - Rational derivatives: every multiply-add explicit (mul_add<true>), since contraction
+//   left to the compiler differed between blocks of 8 and single points.
+// - Polynomial derivatives: AVX2 without FMA (explicit FMA measured slower for them), so
+//   nothing is contracted and the results are SSE2's bit for bit.
+// Measured here (EPYC, in cache): sorted D0 cubic 2.6 -> 1.8 ns, degree 7 3.8 -> 2.4,
+// rational 5.1 -> 2.9 (4-wide division); sorted D2 cubic 6.8 -> 5.1, rational 17.6 -> 13.8.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define CASTEL_BATCH_AVX2 1
+template <int D, int M>
+__attribute__((target("avx2,fma"), flatten)) void run_points_avx2(const double* c, int p, double centre,
+                                                               double inverse_radius, const double* t,
+                                                               std::size_t n, Vec<D>* out) {
+  run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
+}
+template <int D, int M>
+__attribute__((target("avx2,fma"), flatten)) void horner_scattered_avx2(const double* const* c, int p,
+                                                                         const double* centre,
+                                                                         const double* inverse_radius,
+                                                                         const double* t, Vec<D>* out) {
+  horner_scattered<D, M, block>(c, p, centre, inverse_radius, t, out);
+}
+template <int D, int M, int K>
+__attribute__((target("avx2,fma"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
+                                                                          double centre, double inverse_radius,
+                                                                          const double* t, std::size_t n, Vec<D>* out) {
+  run_derivatives_fixed<D, M, K, true>(c, p, stride, centre, inverse_radius, t, n, out);
+}
+// Polynomial derivatives: AVX2 without FMA, nothing to contract: the SSE2 results exactly.
+template <int D, int M, int K>
+__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2_unfused(const double* c, int p,
+                                                                                  std::size_t stride, double centre,
+                                                                                  double inverse_radius, const double* t,
+                                                                                  std::size_t n, Vec<D>* out) {
+  run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+}
+#endif
+
+bool cpu_has_avx2() {
+#ifdef CASTEL_BATCH_AVX2
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+bool& avx2_on() {
+  static bool on = cpu_has_avx2();
+  return on;
+}
+
+template <int D, int M>
+void run_points_dispatched(const double* c, int p, double centre, double inverse_radius, const double* t,
+                           std::size_t n, Vec<D>* out) {
+#ifdef CASTEL_BATCH_AVX2
+  if (avx2_on()) return run_points_avx2<D, M>(c, p, centre, inverse_radius, t, n, out);
+#endif
+  run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
+}
+
+template <int D, int M>
+void horner_scattered_dispatched(const double* const* c, int p, const double* centre, const double* inverse_radius,
+                                 const double* t, Vec<D>* out) {
+#ifdef CASTEL_BATCH_AVX2
+  if (avx2_on()) return horner_scattered_avx2<D, M>(c, p, centre, inverse_radius, t, out);
+#endif
+  horner_scattered<D, M, block>(c, p, centre, inverse_radius, t, out);
+}
+
+template <int D, int M, int K>
+void run_derivatives_dispatched(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
+                                const double* t, std::size_t n, Vec<D>* out) {
+#ifdef CASTEL_BATCH_AVX2
+  if (M != D && avx2_on()) return run_derivatives_fixed_avx2<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+  if (M == D && avx2_on())
+    return run_derivatives_fixed_avx2_unfused<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+#endif
+  run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+}
+
 template <int D, int M>
 void run_derivatives(const double* c, int p, int k, double centre, double inverse_radius, const double* t,
                      std::size_t n, Vec<D>* out) {
   const int K = std::min(k, p);
   const auto stride = static_cast<std::size_t>(k) + 1;
-  std::size_t i = 0;
-  if (K <= 3) {
-    double d[4 * M * block];
-    for (; i + block <= n; i += block)
-      horner_derivatives<D, M, block>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d);
-    for (; i < n; ++i) horner_derivatives<D, M, 1>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d);
-    return;
+  switch (K) {
+    case 0: return run_derivatives_dispatched<D, M, 0>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 1: return run_derivatives_dispatched<D, M, 1>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 2: return run_derivatives_dispatched<D, M, 2>(c, p, stride, centre, inverse_radius, t, n, out);
+    case 3: return run_derivatives_dispatched<D, M, 3>(c, p, stride, centre, inverse_radius, t, n, out);
+    default: break;
   }
   std::vector<double> d((static_cast<std::size_t>(K) + 1) * M);
-  for (; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i)
     horner_derivatives<D, M, 1>(c, p, K, k, centre, inverse_radius, t + i, out + i * stride, d.data());
 }
 
@@ -221,6 +450,21 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
       breaks_.push_back(b);
     }
   }
+  // Per piece: its coefficients, then for q = 1..min(3, p) those of g_q, C(j + q, q) c_{j+q}
+  // (integers times c: one rounding each), for the derivative kernels. Higher orders (k > 3)
+  // use the first part only.
+  {
+    const auto P = static_cast<std::size_t>(p), M = static_cast<std::size_t>(homogeneous_);
+    const std::size_t Q = std::min<std::size_t>(3, P);
+    for (std::size_t k = 0; k + 1 < breaks_.size(); ++k) {
+      const double* c = coefficients_.data() + k * per_piece;
+      derivative_coefficients_.insert(derivative_coefficients_.end(), c, c + per_piece);
+      for (std::size_t q = 1; q <= Q; ++q)
+        for (std::size_t j = 0; j + q <= P; ++j)
+          for (std::size_t e = 0; e < M; ++e)
+            derivative_coefficients_.push_back(binomial(static_cast<int>(j + q), static_cast<int>(q)) * c[(j + q) * M + e]);
+    }
+  }
   const int count = piece_count();
   const auto buckets = static_cast<std::size_t>(2 * count);
   bucket_scale_ = static_cast<double>(buckets) / (last_ - first_);
@@ -241,23 +485,34 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
   walk_steps_ = std::min(steps, 16);  // beyond, locate's binary search takes over
   walk_.assign(static_cast<std::size_t>(count + walk_steps_), std::numeric_limits<double>::infinity());
   for (int k = 0; k + 1 < count; ++k) walk_[static_cast<std::size_t>(k)] = breaks_[static_cast<std::size_t>(k) + 1];
+  walk_lower_.assign(breaks_.begin(), breaks_.end() - 1);
+  walk_lower_[0] = -std::numeric_limits<double>::infinity();
 }
 
 template <int D>
-int BSplineEvaluator<D>::locate_scattered(double t, Side side) const {
+void BSplineEvaluator<D>::locate_scattered(const double* t, Side side, int* piece) const {
   const int last = piece_count() - 1;
   const int buckets = static_cast<int>(walk_start_.size());
-  const int q = std::clamp(static_cast<int>((t - first_) * bucket_scale_), 0, buckets - 1);
-  int k = walk_start_[static_cast<std::size_t>(q)];
+  int k[block];
+  for (std::size_t l = 0; l < block; ++l)
+    k[l] = walk_start_[static_cast<std::size_t>(std::clamp(static_cast<int>((t[l] - first_) * bucket_scale_), 0, buckets - 1))];
+  // The block's walks step by step side by side: 8 independent chains of dependent loads
+  // overlap, where one point after another waited for each chain.
+  const auto at = [&](int i) { return walk_[static_cast<std::size_t>(i)]; };
   if (side == Side::right)
-    for (int s = 0; s < walk_steps_; ++s) k += t >= walk_[static_cast<std::size_t>(k)];
+    for (int s = 0; s < walk_steps_; ++s)
+      for (std::size_t l = 0; l < block; ++l) k[l] += t[l] >= at(k[l]);
   else
-    for (int s = 0; s < walk_steps_; ++s) k += t > walk_[static_cast<std::size_t>(k)];
-  k = std::min(k, last);
-  const auto at = [&](int i) { return breaks_[static_cast<std::size_t>(i)]; };
-  const bool found = side == Side::right ? (k == 0 || t >= at(k)) && (k == last || t < at(k + 1))
-                                         : (k == 0 || t > at(k)) && (k == last || t <= at(k + 1));
-  return found ? k : locate(t, side);
+    for (int s = 0; s < walk_steps_; ++s)
+      for (std::size_t l = 0; l < block; ++l) k[l] += t[l] > at(k[l]);
+  for (std::size_t l = 0; l < block; ++l) {
+    // Branchless too: with few pieces, k == 0 and k == last are each a coin toss, and their
+    // branches were mispredicted (the degree-7 Bézier's 3 pieces ran 2.4x slower than a spline's).
+    const auto K = static_cast<std::size_t>(std::min(k[l], last));
+    const bool found = side == Side::right ? (t[l] >= walk_lower_[K]) & (t[l] < walk_[K])
+                                           : (t[l] > walk_lower_[K]) & (t[l] <= walk_[K]);
+    piece[l] = found ? static_cast<int>(K) : locate(t[l], side);
+  }
 }
 
 template <int D>
@@ -302,8 +557,9 @@ int BSplineEvaluator<D>::locate_from(double t, int hint, Side side) const {
 
 template <int D>
 template <class Kernel>
-void BSplineEvaluator<D>::for_each_run(std::span<const double> t, std::size_t stride, std::span<Vec<D>> out,
-                                       Extrapolation policy, Side side, int k, Kernel&& kernel) const {
+void BSplineEvaluator<D>::for_each_run(std::span<const double> t, bool sorted, std::size_t stride,
+                                       std::span<Vec<D>> out, Extrapolation policy, Side side, int k,
+                                       Kernel&& kernel) const {
   const std::size_t n = t.size();
   const int last = piece_count() - 1;
   int piece = 0;
@@ -323,21 +579,70 @@ void BSplineEvaluator<D>::for_each_run(std::span<const double> t, std::size_t st
       continue;
     }
     piece = locate_from(ti, piece, side);
-    // The run of the next parameters in the same piece (and in the domain).
+    // The run of the next parameters in the same piece (and in the domain): in a sorted
+    // span (no NaN), those before the first past the piece's end, by binary search.
     const auto P = static_cast<std::size_t>(piece);
     std::size_t j = i + 1;
+    const auto next = t.begin() + static_cast<std::ptrdiff_t>(j);
     if (side == Side::right) {
       const double lo = breaks_[P];
       const double hi = piece == last ? std::nextafter(last_, std::numeric_limits<double>::infinity()) : breaks_[P + 1];
-      while (j < n && t[j] >= lo && t[j] < hi) ++j;
+      if (sorted)
+        j = static_cast<std::size_t>(std::lower_bound(next, t.end(), hi) - t.begin());
+      else
+        while (j < n && t[j] >= lo && t[j] < hi) ++j;
     } else {
       const double lo = piece == 0 ? std::nextafter(first_, -std::numeric_limits<double>::infinity()) : breaks_[P];
       const double hi = breaks_[P + 1];
-      while (j < n && t[j] > lo && t[j] <= hi) ++j;
+      if (sorted)
+        j = static_cast<std::size_t>(std::upper_bound(next, t.end(), hi) - t.begin());
+      else
+        while (j < n && t[j] > lo && t[j] <= hi) ++j;
     }
     kernel(piece, &t[i], j - i, &out[i * stride]);
     i = j;
   }
+}
+
+template <int D>
+bool BSplineEvaluator<D>::within(std::span<const double> t) const {
+  bool inside = true;
+  for (double x : t) inside &= (x >= first_) & (x <= last_);  // false for NaN
+  return inside;
+}
+
+// A chunk of 256 parameters of a curve of few pieces (a Bézier curve: ceil(p / 3) of
+// them), all in the domain: its points grouped by piece (a stable counting sort of their
+// indices), each group evaluated as a sorted run is, and the results put back in place.
+// Per point the same operations as the scattered blocks, so the results are the same; the
+// coefficients are read once per group, not gathered point by point.
+template <int D>
+template <class Kernel>
+void BSplineEvaluator<D>::grouped(std::span<const double> t, std::span<Vec<D>> out, Side side,
+                                  Kernel&& kernel) const {
+  constexpr std::size_t chunk = 256;
+  // The piece of t: how many inner breaks are at or before it (Side::right; before it,
+  // Side::left): exact, a few comparisons each, no search.
+  int piece[chunk] = {};
+  for (std::size_t b = 1; b + 1 < breaks_.size(); ++b) {
+    const double at = breaks_[b];
+    if (side == Side::right)
+      for (std::size_t i = 0; i < chunk; ++i) piece[i] += t[i] >= at;
+    else
+      for (std::size_t i = 0; i < chunk; ++i) piece[i] += t[i] > at;
+  }
+  std::size_t start[few_pieces + 1] = {};
+  for (std::size_t i = 0; i < chunk; ++i) ++start[static_cast<std::size_t>(piece[i]) + 1];
+  for (std::size_t k = 0; k < few_pieces; ++k) start[k + 1] += start[k];
+  std::size_t next[few_pieces], order[chunk];
+  std::copy(start, start + few_pieces, next);
+  for (std::size_t i = 0; i < chunk; ++i) order[next[static_cast<std::size_t>(piece[i])]++] = i;
+  double tg[chunk];
+  Vec<D> og[chunk];
+  for (std::size_t j = 0; j < chunk; ++j) tg[j] = t[order[j]];
+  for (std::size_t k = 0; k < static_cast<std::size_t>(piece_count()); ++k)
+    if (start[k + 1] > start[k]) kernel(k, tg + start[k], start[k + 1] - start[k], og + start[k]);
+  for (std::size_t j = 0; j < chunk; ++j) out[order[j]] = og[j];
 }
 
 template <int D>
@@ -347,14 +652,14 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
     throw Error("out: " + std::to_string(t.size()) + " points are needed (one per parameter), got " +
                 std::to_string(out.size()));
   const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
-  const auto runs = [&](std::span<const double> ts, std::span<Vec<D>> os) {
-    for_each_run(ts, 1, os, policy, side, 0, [&](int piece, const double* tp, std::size_t n, Vec<D>* o) {
+  const auto runs = [&](std::span<const double> ts, bool sorted, std::span<Vec<D>> os) {
+    for_each_run(ts, sorted, 1, os, policy, side, 0, [&](int piece, const double* tp, std::size_t n, Vec<D>* o) {
       const auto P = static_cast<std::size_t>(piece);
       const double* c = coefficients_.data() + P * per_piece;
       if (rational_)
-        run_points<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
+        run_points_dispatched<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
       else
-        run_points<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
+        run_points_dispatched<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, n, o);
     });
   };
   // Chunks: a sorted one by runs of pieces, any other by blocks of points each in its piece.
@@ -363,8 +668,18 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
     const std::size_t n = std::min(chunk, t.size() - i0);
     const auto ts = t.subspan(i0, n);
     const auto os = out.subspan(i0, n);
-    if (std::is_sorted(ts.begin(), ts.end())) {
-      runs(ts, os);
+    if (ascending(ts)) {
+      runs(ts, true, os);
+      continue;
+    }
+    if (static_cast<std::size_t>(piece_count()) <= few_pieces && n == chunk && within(ts)) {
+      grouped(ts, os, side, [&](std::size_t P, const double* tp, std::size_t m, Vec<D>* o) {
+        const double* c = coefficients_.data() + P * per_piece;
+        if (rational_)
+          run_points_dispatched<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, m, o);
+        else
+          run_points_dispatched<D, D>(c, degree_, centres_[P], inverse_radii_[P], tp, m, o);
+      });
       continue;
     }
     std::size_t i = 0;
@@ -374,21 +689,23 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
       bool inside = true;
       for (std::size_t l = 0; l < block; ++l) inside = inside && ts[i + l] >= first_ && ts[i + l] <= last_;
       if (!inside) {  // the policy's path, point by point
-        runs(ts.subspan(i, block), os.subspan(i, block));
+        runs(ts.subspan(i, block), false, os.subspan(i, block));
         continue;
       }
+      int pieces[block];
+      locate_scattered(&ts[i], side, pieces);
       for (std::size_t l = 0; l < block; ++l) {
-        const auto P = static_cast<std::size_t>(locate_scattered(ts[i + l], side));
+        const auto P = static_cast<std::size_t>(pieces[l]);
         c[l] = coefficients_.data() + P * per_piece;
         centre[l] = centres_[P];
         inverse_radius[l] = inverse_radii_[P];
       }
       if (rational_)
-        horner_scattered<D, D + 1, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
+        horner_scattered_dispatched<D, D + 1>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
       else
-        horner_scattered<D, D, block>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
+        horner_scattered_dispatched<D, D>(c, degree_, centre, inverse_radius, &ts[i], &os[i]);
     }
-    if (i < n) runs(ts.subspan(i), os.subspan(i));
+    if (i < n) runs(ts.subspan(i), false, os.subspan(i));
   }
 }
 
@@ -400,15 +717,21 @@ void BSplineEvaluator<D>::derivatives(std::span<const double> t, int k, std::spa
   if (out.size() != t.size() * stride)
     throw Error("out: " + std::to_string(t.size() * stride) + " vectors are needed (k + 1 = " +
                 std::to_string(stride) + " per parameter), got " + std::to_string(out.size()));
-  const auto per_piece = (static_cast<std::size_t>(degree_) + 1) * static_cast<std::size_t>(homogeneous_);
-  for_each_run(t, stride, out, policy, side, k, [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
+  const std::size_t per_block = derivative_coefficients_.size() / static_cast<std::size_t>(piece_count());
+  const auto kernel = [&](int piece, const double* ts, std::size_t n, Vec<D>* o) {
     const auto P = static_cast<std::size_t>(piece);
-    const double* c = coefficients_.data() + P * per_piece;
+    const double* c = derivative_coefficients_.data() + P * per_block;
     if (rational_)
       run_derivatives<D, D + 1>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
     else
       run_derivatives<D, D>(c, degree_, k, centres_[P], inverse_radii_[P], ts, n, o);
-  });
+  };
+  constexpr std::size_t chunk = 256;
+  for (std::size_t i0 = 0; i0 < t.size(); i0 += chunk) {
+    const std::size_t n = std::min(chunk, t.size() - i0);
+    const auto ts = t.subspan(i0, n);
+    for_each_run(ts, ascending(ts), stride, out.subspan(i0 * stride, n * stride), policy, side, k, kernel);
+  }
 }
 
 template <int D>
@@ -420,5 +743,16 @@ Vec<D> BSplineEvaluator<D>::evaluate(double t, Extrapolation policy, Side side) 
 
 template class BSplineEvaluator<2>;
 template class BSplineEvaluator<3>;
+
+namespace detail {
+
+bool batch_evaluation_avx2() { return avx2_on(); }
+
+bool set_batch_evaluation_avx2(bool allowed) {
+  avx2_on() = allowed && cpu_has_avx2();
+  return avx2_on();
+}
+
+}  // namespace detail
 
 }  // namespace castel
