@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <random>
@@ -74,6 +75,16 @@ Vec3 tennis_seam_as_printed(double t) {
            c * std::sin(2 * t)}};
 }
 
+// interpolate's stated accuracy of each e_i (interpolation.hpp): (3p + 1) eps sqrt(D)
+// max |P_j|, here with the largest coordinate over all the poles.
+template <int D>
+double interpolation_error_accuracy(const BSpline<D>& c) {
+  double largest = 0;
+  for (const auto& pole : c.poles())
+    for (double v : pole.c) largest = std::max(largest, std::fabs(v));
+  return (3 * c.degree() + 1) * std::numeric_limits<double>::epsilon() * std::sqrt(double{D}) * largest;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(banded_solver_matches_a_known_solution) {
@@ -96,6 +107,76 @@ BOOST_AUTO_TEST_CASE(banded_solver_matches_a_known_solution) {
 // The NURBS Book, Ex. 9.1: Q = (0,0), (3,4), (-1,4), (-4,0), (-4,-3), chord length, p = 3:
 // t = 0, 5/17, 9/17, 14/17, 1 and U = {0,0,0,0, 28/51, 1,1,1,1}; castel's parameters are not
 // normalised, so they are 17 times those.
+// The flat right-hand side (row by row, 2 columns here) gives solve_banded's X bit for bit,
+// over a random band with pivoting.
+BOOST_AUTO_TEST_CASE(banded_solve_in_place_is_solve_banded) {
+  std::mt19937 rng(404);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::size_t n = 30, lower = 2, upper = 3, m = 2;
+  BandedMatrix a(n, lower, upper);
+  std::vector<std::vector<double>> b(n, std::vector<double>(m));
+  std::vector<double> flat;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i > lower ? i - lower : 0; j <= std::min(n - 1, i + upper); ++j) a.at(i, j) = u(rng);
+    for (std::size_t c = 0; c < m; ++c) flat.push_back(b[i][c] = u(rng));
+  }
+  const auto x = solve_banded(a, b);
+  BandedMatrix factored = a;
+  solve_banded_in_place(factored, flat, m);
+  double residual = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < m; ++c) {
+      BOOST_TEST(flat[i * m + c] == x[i][c]);
+      double s = -b[i][c];
+      for (std::size_t j = i > lower ? i - lower : 0; j <= std::min(n - 1, i + upper); ++j)
+        s += a.at(i, j) * x[j][c];
+      residual = std::max(residual, std::fabs(s));
+    }
+  BOOST_TEST(residual <= 1e-13);
+  BOOST_TEST(error_message([&] { solve_banded_in_place(factored, flat, 3); }) ==
+             "solve_banded: right-hand side has 60 values, 30 x 3 are needed");
+}
+
+// The workspace A2.3 is bspline.hpp's basis_function_derivatives operation for operation:
+// equal bits, for every order up to past the degree, one workspace reused across calls.
+BOOST_AUTO_TEST_CASE(basis_function_workspace_is_a2_3) {
+  std::mt19937 rng(606);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int p = 1; p <= 7; ++p) {
+    std::vector<double> knots(static_cast<std::size_t>(p) + 1, 0.0);
+    for (int i = 1; i <= 6; ++i) knots.push_back(i * 0.5 + 0.3 * u(rng));
+    knots.insert(knots.end(), static_cast<std::size_t>(p) + 1, 4.0);
+    const BSpline<2> shape(p, knots, std::vector<Vec2>(knots.size() - static_cast<std::size_t>(p) - 1));
+    BasisFunctionDerivatives basis(p, p + 1);
+    CollocationRows rows(p, p + 1);
+    std::vector<double> out(static_cast<std::size_t>(p) + 1);
+    for (int trial = 0; trial < 20; ++trial) {
+      const double t = 4.0 * u(rng);
+      const int span = shape.find_span(t);
+      const auto expected = basis_function_derivatives(span, t, p, p + 1, knots);
+      for (int k = 0; k <= p + 1; ++k) {
+        basis.evaluate(span, t, k, knots, out);
+        for (std::size_t r = 0; r < out.size(); ++r) BOOST_TEST(out[r] == expected[static_cast<std::size_t>(k)][r]);
+        rows.add(shape, t, k);
+        const auto row = collocation_row(shape, t, k);
+        BOOST_TEST(rows.first(rows.size() - 1) == row.first);
+        const auto flat = rows.values(rows.size() - 1);
+        BOOST_TEST(std::vector<double>(flat.begin(), flat.end()) == row.values, boost::test_tools::per_element());
+      }
+    }
+  }
+  BasisFunctionDerivatives cubic(3, 1);
+  std::vector<double> four(4), three(3);
+  const std::vector<double> knots{0, 0, 0, 0, 1, 1, 1, 1};
+  BOOST_TEST(error_message([&] { cubic.evaluate(3, 0.5, 2, knots, four); }) ==
+             "BasisFunctionDerivatives: derivative 2 outside 0 .. 1 or 4 values for degree 3");
+  BOOST_TEST(error_message([&] { cubic.evaluate(3, 0.5, 0, knots, three); }) ==
+             "BasisFunctionDerivatives: derivative 0 outside 0 .. 1 or 3 values for degree 3");
+  CollocationRows quadratic(2);
+  BOOST_TEST(error_message([&] { quadratic.add(BSpline<2>(3, knots, std::vector<Vec2>(4)), 0.5); }) ==
+             "CollocationRows: a degree 3 shape for rows of degree 2");
+}
+
 BOOST_AUTO_TEST_CASE(banded_least_squares_matches_known_solutions) {
   // The line x0 + x1 t through (0, 1), (1, 2), (2, 4): normal equations [3 3; 3 5] x = [7; 10],
   // x = (5/6, 3/2). Rows given out of order: the result does not depend on it.
@@ -172,6 +253,16 @@ BOOST_AUTO_TEST_CASE(collocation_rows_are_the_basis_functions) {
   BOOST_TEST(m.at(1, 1) == row.values[0]);
   BOOST_TEST(m.at(5, 5) == 1.0);
   BOOST_TEST(error_message([&] { collocation_matrix({row}, 6); }) == "collocation_matrix: 1 rows for 6 unknowns");
+  CollocationRows flat(3, 1);
+  for (double t : {0.0, 1.5}) flat.add(shape, t);
+  flat.add(shape, 2.25, 1);
+  for (double t : {2.5, 2.9, 3.0}) flat.add(shape, t);
+  const BandedMatrix same = collocation_matrix(flat, 6);
+  BOOST_TEST(same.lower() == m.lower());
+  BOOST_TEST(same.upper() == m.upper());
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = i > m.lower() ? i - m.lower() : 0; j <= std::min<std::size_t>(5, i + m.upper()); ++j)
+      BOOST_TEST(same.at(i, j) == m.at(i, j));
 }
 
 BOOST_AUTO_TEST_CASE(nurbs_book_example_9_1) {
@@ -210,8 +301,9 @@ BOOST_AUTO_TEST_CASE(interpolation_passes_through_the_points) {
         }
         BOOST_TEST(worst3 <= 1e-12 * cloud_size(q3));
         BOOST_TEST(worst2 <= 1e-12 * cloud_size(q2));
-        BOOST_TEST(f3.error.max == worst3);
-        BOOST_TEST(f2.error.max == worst2);
+        // Measured by plain evaluation: within the stated accuracy of the nearly exact one.
+        BOOST_TEST(std::fabs(f3.error.max - worst3) <= interpolation_error_accuracy(f3.curve));
+        BOOST_TEST(std::fabs(f2.error.max - worst2) <= interpolation_error_accuracy(f2.curve));
       }
 }
 
@@ -475,7 +567,11 @@ BOOST_AUTO_TEST_CASE(approximation_with_pole_counts_up_to_the_point_count) {
   auto check = [&](int poles) {
     const auto f = approximate(q, poles, o);
     BOOST_TEST(f.curve.pole_count() == poles);
-    BOOST_TEST(f.error.max == fit_error(f.curve, q, t).max);
+    const double exact = fit_error(f.curve, q, t).max;
+    if (static_cast<std::size_t>(poles) < q.size())
+      BOOST_TEST(f.error.max == exact);
+    else  // interpolate's measure
+      BOOST_TEST(std::fabs(f.error.max - exact) <= interpolation_error_accuracy(f.curve));
     return f.error.max;
   };
   double worst = 0;
@@ -545,6 +641,7 @@ BOOST_AUTO_TEST_CASE(interpolation_error_is_measured) {
   const auto f = interpolate(q, o);
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) worst = std::max(worst, distance(f.curve.evaluate(f.params[i]), q[i]));
-  BOOST_TEST(f.error.max == worst);
-  BOOST_TEST(worst <= 1e-6);  // measured 1.5e-8, far above eps |Q| = 5e-15
+  BOOST_TEST(std::fabs(f.error.max - worst) <= interpolation_error_accuracy(f.curve));
+  BOOST_TEST(f.error.max >= 1e-9);  // the ill-conditioning shows in the report too
+  BOOST_TEST(worst <= 1e-6);  // measured 2.0e-8 (reported 1.5e-8), far above eps |Q| = 5e-15
 }

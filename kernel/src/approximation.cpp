@@ -81,21 +81,24 @@ BSpline<D> least_squares_with_fixed_ends(const std::vector<Vec<D>>& points,
   // its right-hand side R_k = Q_k - N_0(t_k) Q_0 - N_n(t_k) Q_m (The NURBS Book eq. 9.63).
   const std::size_t unknowns = n_poles - 2;
   BandedLeastSquares system(unknowns, p + 1, static_cast<std::size_t>(D));
-  std::vector<double> values, rhs(static_cast<std::size_t>(D));
+  std::vector<double> values, rhs(static_cast<std::size_t>(D)), basis(p + 1);
+  BasisFunctionDerivatives basis_functions(degree, 0);  // one workspace for every row
   for (std::size_t k = 1; k + 1 < points.size(); ++k) {
-    const CollocationRow row = collocation_row(shape, params[k]);
+    const int span = shape.find_span(params[k]);
+    basis_functions.evaluate(span, params[k], 0, knots, basis);
+    const std::size_t row_first = static_cast<std::size_t>(span) - p;
     Vec<D> r = points[k];
     values.clear();
     std::size_t first = none;
     for (std::size_t j = 0; j <= p; ++j) {
-      const std::size_t col = row.first + j;
+      const std::size_t col = row_first + j;
       if (col == 0) {
-        r -= row.values[j] * points.front();
+        r -= basis[j] * points.front();
       } else if (col == n_poles - 1) {
-        r -= row.values[j] * points.back();
+        r -= basis[j] * points.back();
       } else {
         if (first == none) first = col - 1;
-        values.push_back(row.values[j]);
+        values.push_back(basis[j]);
       }
     }
     if (values.empty()) continue;

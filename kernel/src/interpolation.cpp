@@ -48,12 +48,15 @@ Fit<D> interpolate(const std::vector<Vec<D>>& points, const InterpolationOptions
   const std::size_t n_poles = points.size() + k;
   const BSpline<D> shape(p, knots, std::vector<Vec<D>>(n_poles));
 
-  // Rows in the order of The NURBS Book §9.2.2: Q_0, [D_0], Q_1 .. Q_{n-1}, [D_n], Q_n.
-  std::vector<CollocationRow> rows;
-  std::vector<std::vector<double>> rhs;
+  // Rows in the order of The NURBS Book §9.2.2: Q_0, [D_0], Q_1 .. Q_{n-1}, [D_n], Q_n; the
+  // right-hand sides row by row in one array.
+  constexpr auto dim = static_cast<std::size_t>(D);
+  CollocationRows rows(p, k > 0 ? 1 : 0, n_poles);
+  std::vector<double> x;
+  x.reserve(n_poles * dim);
   auto add_row = [&](double t, int derivative, const Vec<D>& value) {
-    rows.push_back(collocation_row(shape, t, derivative));
-    rhs.emplace_back(value.c.begin(), value.c.end());
+    rows.add(shape, t, derivative);
+    x.insert(x.end(), value.c.begin(), value.c.end());
   };
   const std::size_t n = points.size() - 1;
   for (std::size_t i = 0; i <= n; ++i) {
@@ -61,9 +64,9 @@ Fit<D> interpolate(const std::vector<Vec<D>>& points, const InterpolationOptions
     add_row(params[i], 0, points[i]);
     if (i == 0 && has_start) add_row(params[0], 1, *options.start_tangent);
   }
-  std::vector<std::vector<double>> x;
   try {
-    x = solve_banded(collocation_matrix(rows, n_poles), std::move(rhs));
+    BandedMatrix a = collocation_matrix(rows, n_poles);
+    solve_banded_in_place(a, x, dim);
   } catch (const Error& e) {
     // The exact system is nonsingular for increasing params and averaged knots
     // (Schoenberg-Whitney), so only rounding of very uneven spacing gets here.
@@ -72,12 +75,26 @@ Fit<D> interpolate(const std::vector<Vec<D>>& points, const InterpolationOptions
   }
   std::vector<Vec<D>> poles(n_poles);
   for (std::size_t i = 0; i < n_poles; ++i)
-    for (std::size_t c = 0; c < static_cast<std::size_t>(D); ++c) poles[i][c] = x[i][c];
+    for (std::size_t c = 0; c < dim; ++c) poles[i][c] = x[i * dim + c];
   // The interpolation conditions hold exactly at the ends: pin them against rounding.
   poles.front() = points.front();
   poles.back() = points.back();
+  // e_i from C(t_i) = sum_j N_j(t_i) P_j (The NURBS Book A3.1) on the rows already at
+  // hand, in double: the header states the accuracy.
+  FitError error;
+  for (std::size_t i = 0; i <= n; ++i) {
+    const std::size_t r = i + (has_start && i > 0 ? 1 : 0) + (has_end && i == n ? 1 : 0);
+    const auto values = rows.values(r);
+    Vec<D> point{};
+    for (std::size_t j = 0; j < values.size(); ++j) point += values[j] * poles[rows.first(r) + j];
+    const double ei = distance(point, points[i]);
+    error.total += ei;
+    if (ei > error.max) {
+      error.max = ei;
+      error.max_index = i;
+    }
+  }
   BSpline<D> curve(p, std::move(knots), std::move(poles));
-  FitError error = fit_error(curve, points, params);
   return {std::move(curve), std::move(params), error};
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <utility>
@@ -12,7 +13,7 @@
 namespace castel {
 
 BandedMatrix::BandedMatrix(std::size_t n, std::size_t lower, std::size_t upper)
-    : n_(n), lower_(lower), upper_(upper), rows_(2 * lower + upper + 1), band_(n * rows_, 0.0) {}
+    : n_(n), lower_(lower), upper_(upper), width_(2 * lower + upper + 1), band_(n * width_, 0.0) {}
 
 double& BandedMatrix::at(std::size_t i, std::size_t j) {
   if (i >= n_ || j >= n_ || i > j + lower_ || j > i + upper_)
@@ -25,14 +26,16 @@ double BandedMatrix::at(std::size_t i, std::size_t j) const {
   return const_cast<BandedMatrix*>(this)->at(i, j);
 }
 
-std::vector<std::vector<double>> solve_banded(BandedMatrix a, std::vector<std::vector<double>> b) {
+void solve_banded_in_place(BandedMatrix& a, std::span<double> b, std::size_t m) {
   const std::size_t n = a.n_, kl = a.lower_, ku = a.upper_ + a.lower_;  // ku: with fill-in
-  if (b.size() != n) throw Error("solve_banded: right-hand side has the wrong number of rows");
-  const std::size_t m = n ? b[0].size() : 0;
+  if (b.size() != n * m)
+    throw Error("solve_banded: right-hand side has " + std::to_string(b.size()) + " values, " +
+                std::to_string(n) + " x " + std::to_string(m) + " are needed");
   double scale = 0;
   for (double v : a.band_) scale = std::fmax(scale, std::fabs(v));
   const double tiny =
       std::fmax(1e-300, scale * static_cast<double>(n) * std::numeric_limits<double>::epsilon());
+  double* x = b.data();
   for (std::size_t col = 0; col < n; ++col) {
     const std::size_t last_row = std::min(n - 1, col + kl);
     const std::size_t last_col = std::min(n - 1, col + ku);
@@ -44,23 +47,40 @@ std::vector<std::vector<double>> solve_banded(BandedMatrix a, std::vector<std::v
                   std::to_string(col) + ")");
     if (piv != col) {
       for (std::size_t c = col; c <= last_col; ++c) std::swap(a.raw(piv, c), a.raw(col, c));
-      std::swap(b[piv], b[col]);
+      std::swap_ranges(x + piv * m, x + piv * m + m, x + col * m);
     }
+    const double* pivot_row = &a.raw(col, col);  // columns col .. last_col, contiguous
     for (std::size_t r = col + 1; r <= last_row; ++r) {
-      const double f = a.raw(r, col) / a.raw(col, col);
+      double* row = &a.raw(r, col);
+      const double f = row[0] / pivot_row[0];
       if (f == 0) continue;
-      for (std::size_t c = col + 1; c <= last_col; ++c) a.raw(r, c) -= f * a.raw(col, c);
-      for (std::size_t c = 0; c < m; ++c) b[r][c] -= f * b[col][c];
+      for (std::size_t c = 1; c <= last_col - col; ++c) row[c] -= f * pivot_row[c];
+      for (std::size_t c = 0; c < m; ++c) x[r * m + c] -= f * x[col * m + c];
     }
   }
   for (std::size_t r = n; r-- > 0;) {
     const std::size_t last_col = std::min(n - 1, r + ku);
+    const double* row = &a.raw(r, r);
     for (std::size_t c = 0; c < m; ++c) {
-      double s = b[r][c];
-      for (std::size_t k = r + 1; k <= last_col; ++k) s -= a.raw(r, k) * b[k][c];
-      b[r][c] = s / a.raw(r, r);
+      double s = x[r * m + c];
+      for (std::size_t k = r + 1; k <= last_col; ++k) s -= row[k - r] * x[k * m + c];
+      x[r * m + c] = s / row[0];
     }
   }
+}
+
+std::vector<std::vector<double>> solve_banded(BandedMatrix a, std::vector<std::vector<double>> b) {
+  const std::size_t n = a.size();
+  if (b.size() != n) throw Error("solve_banded: right-hand side has the wrong number of rows");
+  const std::size_t m = n ? b[0].size() : 0;
+  std::vector<double> flat(n * m);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (b[i].size() != m) throw Error("solve_banded: right-hand side rows differ in length");
+    std::copy(b[i].begin(), b[i].end(), flat.begin() + static_cast<std::ptrdiff_t>(i * m));
+  }
+  solve_banded_in_place(a, flat, m);
+  for (std::size_t i = 0; i < n; ++i)
+    std::copy_n(flat.begin() + static_cast<std::ptrdiff_t>(i * m), m, b[i].begin());
   return b;
 }
 

@@ -4,13 +4,14 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace castel {
 
-/// An n x n matrix whose entries (i, j) vanish unless -upper <= i - j <= lower. Stored as
-/// LAPACK's band storage with room for the fill-in of partial pivoting, so memory is
-/// n (2 lower + upper + 1) doubles.
+/// An n x n matrix whose entries (i, j) vanish unless -upper <= i - j <= lower. Stored row
+/// by row in one array, each row with room for the fill-in of partial pivoting (columns
+/// i - lower .. i + lower + upper), so memory is n (2 lower + upper + 1) doubles.
 class BandedMatrix {
  public:
   BandedMatrix(std::size_t n, std::size_t lower, std::size_t upper);
@@ -24,11 +25,10 @@ class BandedMatrix {
   double at(std::size_t i, std::size_t j) const;
 
  private:
-  friend std::vector<std::vector<double>> solve_banded(BandedMatrix,
-                                                       std::vector<std::vector<double>>);
-  double& raw(std::size_t i, std::size_t j) { return band_[(lower_ + upper_ + i - j) + j * rows_]; }
+  friend void solve_banded_in_place(BandedMatrix&, std::span<double>, std::size_t);
+  double& raw(std::size_t i, std::size_t j) { return band_[i * width_ + lower_ + j - i]; }
 
-  std::size_t n_, lower_, upper_, rows_;
+  std::size_t n_, lower_, upper_, width_;
   std::vector<double> band_;
 };
 
@@ -36,6 +36,11 @@ class BandedMatrix {
 /// band (LAPACK dgbtf2's scheme): O(n lower (lower + upper)) work. Throws castel::Error when
 /// A is singular to working precision (a pivot at or below n * eps times the largest entry).
 std::vector<std::vector<double>> solve_banded(BandedMatrix a, std::vector<std::vector<double>> b);
+
+/// The same solve without allocating: b holds B row by row (entry (i, c) at b[i m + c],
+/// b.size() == n m) and is overwritten by X; a is overwritten by its elimination. The
+/// arithmetic is solve_banded's, operation for operation, so X is bit for bit the same.
+void solve_banded_in_place(BandedMatrix& a, std::span<double> b, std::size_t m);
 
 /// Linear least squares min |A X - B| (Frobenius norm) for A with `columns` columns whose
 /// rows each have their nonzero entries in `width` consecutive columns, B with rhs_columns
