@@ -79,22 +79,8 @@ Fit<D> interpolate(const std::vector<Vec<D>>& points, const InterpolationOptions
   // The interpolation conditions hold exactly at the ends: pin them against rounding.
   poles.front() = points.front();
   poles.back() = points.back();
-  // e_i from C(t_i) = sum_j N_j(t_i) P_j (The NURBS Book A3.1) on the rows already at
-  // hand, in double: the header states the accuracy.
-  FitError error;
-  for (std::size_t i = 0; i <= n; ++i) {
-    const std::size_t r = i + (has_start && i > 0 ? 1 : 0) + (has_end && i == n ? 1 : 0);
-    const auto values = rows.values(r);
-    Vec<D> point{};
-    for (std::size_t j = 0; j < values.size(); ++j) point += values[j] * poles[rows.first(r) + j];
-    const double ei = distance(point, points[i]);
-    error.total += ei;
-    if (ei > error.max) {
-      error.max = ei;
-      error.max_index = i;
-    }
-  }
   BSpline<D> curve(p, std::move(knots), std::move(poles));
+  FitError error = fit_error(curve, points, params);
   return {std::move(curve), std::move(params), error};
 }
 

@@ -36,13 +36,7 @@ std::vector<double> averaging_knots(const std::vector<double>& params, int degre
 /// the points, not assumed zero: the solve is backward stable, so the error is about eps
 /// |Q| times the condition number of the collocation matrix, which is small for low degrees
 /// and even parameters but grows fast with the degree (Bernstein collocation at equally
-/// spaced points: degree 25 through 26 points (i, sin i) gives 2.0e-8, reported 1.5e-8).
-/// The measure is C(t_i) = sum_j N_j(t_i) P_j in double (The NURBS Book A3.1) with the
-/// collocation matrix's basis values, not fit_error's nearly exact BSpline::evaluate: each
-/// e_i is within (3p + 1) eps sqrt(D) max_j |P_j| (j over the p + 1 poles at t_i, |.| the
-/// largest coordinate) of the distance to the exact curve point (basis values by A2.2's
-/// recurrence: relative error <= 5p u, u = eps / 2, all terms positive; the sum adds
-/// (p + 1) u). e_0 and e_n are exactly 0 (the end poles are the end points).
+/// spaced points: degree 25 through 26 points (i, sin i) gives 2.0e-8), by fit_error.
 template <int D>
 Fit<D> interpolate(const std::vector<Vec<D>>& points, const InterpolationOptions<D>& options = {});
 
