@@ -36,7 +36,7 @@ std::vector<double> averaging_knots(const std::vector<double>& params, int degre
 /// the points, not assumed zero: the solve is backward stable, so the error is about eps
 /// |Q| times the condition number of the collocation matrix, which is small for low degrees
 /// and even parameters but grows fast with the degree (Bernstein collocation at equally
-/// spaced points: degree 25 through 26 points (i, sin i) gives 1.5e-8).
+/// spaced points: degree 25 through 26 points (i, sin i) gives 2.0e-8), by fit_error.
 template <int D>
 Fit<D> interpolate(const std::vector<Vec<D>>& points, const InterpolationOptions<D>& options = {});
 
