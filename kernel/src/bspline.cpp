@@ -142,59 +142,13 @@ double BSpline<D>::wrap(double t) const {
 
 std::vector<std::vector<double>> basis_function_derivatives(int span, double t, int p, int k,
                                                             const std::vector<double>& u) {
-  // The NURBS Book, A2.3: ndu holds the basis functions (upper triangle) and the knot
-  // differences (lower triangle).
-  const auto P = static_cast<std::size_t>(p);
-  const auto i = static_cast<std::size_t>(span);
-  std::vector<std::vector<double>> ndu(P + 1, std::vector<double>(P + 1, 0.0));
-  std::vector<double> left(P + 1), right(P + 1);
-  ndu[0][0] = 1.0;
-  for (std::size_t j = 1; j <= P; ++j) {
-    left[j] = t - u[i + 1 - j];
-    right[j] = u[i + j] - t;
-    double saved = 0.0;
-    for (std::size_t r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
-  const auto K = static_cast<std::size_t>(k);
-  std::vector<std::vector<double>> ders(K + 1, std::vector<double>(P + 1, 0.0));
-  for (std::size_t j = 0; j <= P; ++j) ders[0][j] = ndu[j][P];
-  const std::size_t kmax = std::min(K, P);
-  std::vector<std::vector<double>> a(2, std::vector<double>(P + 1, 0.0));
-  for (int r = 0; r <= p; ++r) {
-    std::size_t s1 = 0, s2 = 1;
-    a[0][0] = 1.0;
-    for (int kk = 1; kk <= static_cast<int>(kmax); ++kk) {
-      double d = 0.0;
-      const int rk = r - kk, pk = p - kk;
-      if (r >= kk) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
-      }
-      const int j1 = rk >= -1 ? 1 : -rk;
-      const int j2 = (r - 1 <= pk) ? kk - 1 : p - r;
-      for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
-      }
-      if (r <= pk) {
-        a[s2][kk] = -a[s1][kk - 1] / ndu[pk + 1][r];
-        d += a[s2][kk] * ndu[r][pk];
-      }
-      ders[kk][r] = d;
-      std::swap(s1, s2);
-    }
-  }
-  double factor = p;
-  for (std::size_t kk = 1; kk <= kmax; ++kk) {
-    for (std::size_t j = 0; j <= P; ++j) ders[kk][j] *= factor;
-    factor *= static_cast<double>(p - static_cast<int>(kk));
-  }
+  BasisFunctionDerivatives basis(p, k);
+  const auto W = static_cast<std::size_t>(p) + 1;
+  std::vector<double> flat((static_cast<std::size_t>(k) + 1) * W);
+  basis.all(span, t, k, u, flat);
+  std::vector<std::vector<double>> ders(static_cast<std::size_t>(k) + 1);
+  for (std::size_t j = 0; j < ders.size(); ++j)
+    ders[j].assign(flat.begin() + static_cast<std::ptrdiff_t>(j * W), flat.begin() + static_cast<std::ptrdiff_t>((j + 1) * W));
   return ders;
 }
 

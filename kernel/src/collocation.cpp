@@ -13,6 +13,7 @@ BasisFunctionDerivatives::BasisFunctionDerivatives(int degree, int max_derivativ
       max_derivative_(max_derivative),
       ndu_((static_cast<std::size_t>(degree) + 1) * (static_cast<std::size_t>(degree) + 1)),
       a_(2 * (static_cast<std::size_t>(degree) + 1)),
+      ders_((static_cast<std::size_t>(std::max(max_derivative, 0)) + 1) * (static_cast<std::size_t>(degree) + 1)),
       left_(static_cast<std::size_t>(degree) + 1),
       right_(static_cast<std::size_t>(degree) + 1) {
   if (degree < 1 || max_derivative < 0)
@@ -20,21 +21,12 @@ BasisFunctionDerivatives::BasisFunctionDerivatives(int degree, int max_derivativ
                 " must be >= 1 and max_derivative " + std::to_string(max_derivative) + " >= 0");
 }
 
-void BasisFunctionDerivatives::evaluate(int span, double t, int k, const std::vector<double>& u,
-                                        std::span<double> out) {
-  const int p = p_;
-  const auto P = static_cast<std::size_t>(p), W = P + 1;
-  if (k < 0 || k > max_derivative_ || out.size() != W)
-    throw Error("BasisFunctionDerivatives: derivative " + std::to_string(k) + " outside 0 .. " +
-                std::to_string(max_derivative_) + " or " + std::to_string(out.size()) +
-                " values for degree " + std::to_string(p));
-  // The NURBS Book A2.3, as basis_function_derivatives: ndu(j, r) at ndu_[j W + r] holds the
-  // basis functions (upper triangle) and the knot differences (lower triangle).
+void BasisFunctionDerivatives::triangle(int span, double t, const std::vector<double>& u) {
+  // The NURBS Book A2.3: ndu(j, r) at ndu_[j W + r] holds the basis functions (upper
+  // triangle) and the knot differences (lower triangle).
+  const auto P = static_cast<std::size_t>(p_), W = P + 1;
   const auto i = static_cast<std::size_t>(span);
   double* ndu = ndu_.data();
-  auto at = [&](int row, int col) -> double& {
-    return ndu[static_cast<std::size_t>(row) * W + static_cast<std::size_t>(col)];
-  };
   ndu[0] = 1.0;
   for (std::size_t j = 1; j <= P; ++j) {
     left_[j] = t - u[i + 1 - j];
@@ -48,21 +40,35 @@ void BasisFunctionDerivatives::evaluate(int span, double t, int k, const std::ve
     }
     ndu[j * W + j] = saved;
   }
-  if (k == 0) {
-    for (std::size_t j = 0; j <= P; ++j) out[j] = ndu[j * W + P];
-    return;
-  }
-  if (k > p) {
-    std::fill(out.begin(), out.end(), 0.0);
-    return;
-  }
+}
+
+void BasisFunctionDerivatives::check(int k, std::size_t values, std::size_t rows) const {
+  const auto W = static_cast<std::size_t>(p_) + 1;
+  if (k < 0 || k > max_derivative_ || values != rows * W)
+    throw Error("BasisFunctionDerivatives: derivative " + std::to_string(k) + " outside 0 .. " +
+                std::to_string(max_derivative_) + " or " + std::to_string(values) +
+                " values for degree " + std::to_string(p_));
+}
+
+void BasisFunctionDerivatives::all(int span, double t, int k, const std::vector<double>& u,
+                                   std::span<double> out) {
+  check(k, out.size(), static_cast<std::size_t>(k) + 1);
+  triangle(span, t, u);
+  const int p = p_;
+  const auto P = static_cast<std::size_t>(p), W = P + 1;
+  auto at = [&](int row, int col) { return ndu_[static_cast<std::size_t>(row) * W + static_cast<std::size_t>(col)]; };
+  auto der = [&](int order, int r) -> double& {
+    return out[static_cast<std::size_t>(order) * W + static_cast<std::size_t>(r)];
+  };
+  std::fill(out.begin(), out.end(), 0.0);
+  for (std::size_t j = 0; j <= P; ++j) out[j] = ndu_[j * W + P];
+  const int kmax = std::min(k, p);
   double* a[2] = {a_.data(), a_.data() + W};
   for (int r = 0; r <= p; ++r) {
     std::size_t s1 = 0, s2 = 1;
     a[0][0] = 1.0;
-    double d = 0.0;
-    for (int kk = 1; kk <= k; ++kk) {
-      d = 0.0;
+    for (int kk = 1; kk <= kmax; ++kk) {
+      double d = 0.0;
       const int rk = r - kk, pk = p - kk;
       if (r >= kk) {
         a[s2][0] = a[s1][0] / at(pk + 1, rk);
@@ -80,13 +86,28 @@ void BasisFunctionDerivatives::evaluate(int span, double t, int k, const std::ve
         a[s2][K] = -a[s1][K - 1] / at(pk + 1, r);
         d += a[s2][K] * at(r, pk);
       }
+      der(kk, r) = d;
       std::swap(s1, s2);
     }
-    out[static_cast<std::size_t>(r)] = d;
   }
   double factor = p;
-  for (int kk = 1; kk < k; ++kk) factor *= static_cast<double>(p - kk);
-  for (double& v : out) v *= factor;
+  for (int kk = 1; kk <= kmax; ++kk) {
+    for (int r = 0; r <= p; ++r) der(kk, r) *= factor;
+    factor *= static_cast<double>(p - kk);
+  }
+}
+
+void BasisFunctionDerivatives::evaluate(int span, double t, int k, const std::vector<double>& u,
+                                        std::span<double> out) {
+  check(k, out.size(), 1);
+  const auto W = static_cast<std::size_t>(p_) + 1;
+  if (k == 0) {  // the basis functions alone: A2.2's triangle
+    triangle(span, t, u);
+    for (std::size_t j = 0; j < W; ++j) out[j] = ndu_[j * W + W - 1];
+    return;
+  }
+  all(span, t, k, u, std::span<double>(ders_.data(), (static_cast<std::size_t>(k) + 1) * W));
+  std::copy_n(ders_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(k) * W), W, out.begin());
 }
 
 CollocationRows::CollocationRows(int degree, int max_derivative, std::size_t expected_rows)

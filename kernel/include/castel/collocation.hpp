@@ -20,8 +20,7 @@ struct CollocationRow {
 };
 
 /// The NURBS Book A2.3 on a workspace sized once for the degree, so that a fitting system
-/// of many rows allocates nothing per row. Operation for operation basis_function_derivatives
-/// (bspline.hpp): the values are bit for bit the same.
+/// of many rows allocates nothing per row; basis_function_derivatives (bspline.hpp) is this.
 class BasisFunctionDerivatives {
  public:
   BasisFunctionDerivatives(int degree, int max_derivative);
@@ -33,10 +32,18 @@ class BasisFunctionDerivatives {
   /// degree); out.size() must be degree + 1. span as BSpline::find_span returns it.
   void evaluate(int span, double t, int k, const std::vector<double>& knots, std::span<double> out);
 
+  /// Every order 0..k: out[j (degree + 1) + r] = N_{span-p+r, p}^(j)(t); out.size() must be
+  /// (k + 1)(degree + 1).
+  void all(int span, double t, int k, const std::vector<double>& knots, std::span<double> out);
+
  private:
+  void triangle(int span, double t, const std::vector<double>& knots);
+  void check(int k, std::size_t values, std::size_t rows) const;
+
   int p_, max_derivative_;
   std::vector<double> ndu_;          // (p + 1)^2: basis functions and knot differences
   std::vector<double> a_;            // 2 (p + 1): the two rows of A2.3's coefficients
+  std::vector<double> ders_;         // (max_derivative + 1)(p + 1): evaluate's orders
   std::vector<double> left_, right_;
 };
 
