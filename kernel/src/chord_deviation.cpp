@@ -92,28 +92,31 @@ void halve(double* p, double* left, std::size_t m_any) {
 template <std::size_t M>
 std::array<double, 4> quarter_extremes(const double* q, std::size_t m_any, bool lowest) {
   if constexpr (M > 0) {
-    // The same halvings on values (no array in memory for the compiler to keep in step).
-    const auto halves = [](std::array<double, M> p) {  // {left, right}
-      std::array<std::array<double, M>, 2> out;
-      out[0][0] = p[0];
-      for (std::size_t r = 1; r < M; ++r) {
-        for (std::size_t i = 0; i + r < M; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
-        out[0][r] = p[0];
+    // The same halvings on values, the two halves' own halvings side by side (pairs: the
+    // same operations on each, which the compiler can do two at a time).
+    std::array<double, M> p;
+    std::copy(q, q + M, p.begin());
+    std::array<std::array<double, 2>, M> halves, lefts;  // [k][0]: [0, 1/2]'s, [k][1]: [1/2, 1]'s
+    halves[0][0] = p[0];
+    for (std::size_t r = 1; r < M; ++r) {
+      for (std::size_t i = 0; i + r < M; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
+      halves[r][0] = p[0];
+    }
+    for (std::size_t i = 0; i < M; ++i) halves[i][1] = p[i];
+    lefts[0] = halves[0];
+    for (std::size_t r = 1; r < M; ++r) {
+      for (std::size_t i = 0; i + r < M; ++i)
+        for (std::size_t k = 0; k < 2; ++k) halves[i][k] = 0.5 * (halves[i][k] + halves[i + 1][k]);
+      lefts[r] = halves[0];
+    }
+    // lefts: quarters 0 and 2, halves: quarters 1 and 3.
+    std::array<double, 2> e_left = lefts[0], e_right = halves[0];
+    for (std::size_t i = 1; i < M; ++i)
+      for (std::size_t k = 0; k < 2; ++k) {
+        e_left[k] = lowest ? std::min(e_left[k], lefts[i][k]) : std::max(e_left[k], lefts[i][k]);
+        e_right[k] = lowest ? std::min(e_right[k], halves[i][k]) : std::max(e_right[k], halves[i][k]);
       }
-      out[1] = p;
-      return out;
-    };
-    std::array<double, M> whole;
-    std::copy(q, q + M, whole.begin());
-    const auto [first, second] = halves(whole);
-    const auto [q0, q1] = halves(first);
-    const auto [q2, q3] = halves(second);
-    const auto extreme = [lowest](const std::array<double, M>& p) {
-      double e = p[0];
-      for (std::size_t i = 1; i < M; ++i) e = lowest ? std::min(e, p[i]) : std::max(e, p[i]);
-      return e;
-    };
-    return {extreme(q0), extreme(q1), extreme(q2), extreme(q3)};
+    return {e_left[0], e_right[0], e_left[1], e_right[1]};
   }
   const std::size_t m = M ? M : m_any;
   std::array<double, 4 * (M ? M : 32)> quarter;  // [0, 1/4), [1/4, 1/2), [1/2, 3/4), [3/4, 1], m each
