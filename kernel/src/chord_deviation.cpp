@@ -93,22 +93,33 @@ template <std::size_t M>
 std::array<double, 4> quarter_extremes(const double* q, std::size_t m_any, bool lowest) {
   if constexpr (M > 0) {
     // The same halvings on values, the two halves' own halvings side by side (pairs: the
-    // same operations on each, which the compiler can do two at a time).
+    // same operations on each, which the compiler can do two at a time). Each level sums
+    // without the factor 1/2, which is put back once a coefficient leaves the triangle:
+    // 0.5 (a + b) level by level is 2^-r times the plain sums to the bit (scaling by a power
+    // of two commutes with rounding), and the chain of dependent operations is half as long.
+    constexpr auto power_of_half = [] {
+      std::array<double, M> t{};
+      t[0] = 1;
+      for (std::size_t r = 1; r < M; ++r) t[r] = 0.5 * t[r - 1];
+      return t;
+    }();
     std::array<double, M> p;
     std::copy(q, q + M, p.begin());
     std::array<std::array<double, 2>, M> halves, lefts;  // [k][0]: [0, 1/2]'s, [k][1]: [1/2, 1]'s
     halves[0][0] = p[0];
     for (std::size_t r = 1; r < M; ++r) {
-      for (std::size_t i = 0; i + r < M; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
-      halves[r][0] = p[0];
+      for (std::size_t i = 0; i + r < M; ++i) p[i] = p[i] + p[i + 1];
+      halves[r][0] = p[0] * power_of_half[r];
     }
-    for (std::size_t i = 0; i < M; ++i) halves[i][1] = p[i];
+    for (std::size_t i = 0; i < M; ++i) halves[i][1] = p[i] * power_of_half[M - 1 - i];
     lefts[0] = halves[0];
     for (std::size_t r = 1; r < M; ++r) {
       for (std::size_t i = 0; i + r < M; ++i)
-        for (std::size_t k = 0; k < 2; ++k) halves[i][k] = 0.5 * (halves[i][k] + halves[i + 1][k]);
-      lefts[r] = halves[0];
+        for (std::size_t k = 0; k < 2; ++k) halves[i][k] = halves[i][k] + halves[i + 1][k];
+      for (std::size_t k = 0; k < 2; ++k) lefts[r][k] = halves[0][k] * power_of_half[r];
     }
+    for (std::size_t i = 0; i < M; ++i)
+      for (std::size_t k = 0; k < 2; ++k) halves[i][k] *= power_of_half[M - 1 - i];
     // lefts: quarters 0 and 2, halves: quarters 1 and 3.
     std::array<double, 2> e_left = lefts[0], e_right = halves[0];
     for (std::size_t i = 1; i < M; ++i)
@@ -437,12 +448,21 @@ double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, d
               int depth, std::span<Vec<D + 1>> scratch) {
   const std::size_t n = N ? N : h.size() - 1;
   const std::span<Vec<D + 1>> left = scratch.first(n + 1), right = scratch.subspan(n + 1, n + 1);
-  // de Casteljau at 1/2 (detail::de_casteljau_split_into), the triangle in `right`.
+  // de Casteljau at 1/2 (detail::de_casteljau_split_into), the triangle in `right`, on sums
+  // without the factor 1/2, put back as a point leaves the triangle (quarter_extremes: the
+  // same to the bit, half the chain of dependent operations).
   std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n + 1), right.begin());
   left[0] = right[0];
+  double half_power = 1;
   for (std::size_t r = 1; r <= n; ++r) {
-    for (std::size_t i = 0; i + r <= n; ++i) right[i] = 0.5 * right[i] + 0.5 * right[i + 1];
-    left[r] = right[0];
+    for (std::size_t i = 0; i + r <= n; ++i) right[i] += right[i + 1];
+    half_power *= 0.5;
+    left[r] = right[0] * half_power;
+  }
+  half_power = 1;
+  for (std::size_t i = n; i-- > 0;) {
+    half_power *= 0.5;
+    right[i] *= half_power;
   }
   if (homogeneous_distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
   double halves = 0;
