@@ -154,6 +154,40 @@ BOOST_AUTO_TEST_CASE(degrees_past_the_fixed_loops) {
   }
 }
 
+// The fixed-degree halvings at 1/2 (degrees 4 to 15): the quarters' (summed level by level,
+// scaled by 2^-r) keep the median short part's bound within 2% of the truth (1% measured; a
+// 10% looser quarter puts it at 5% or more), and refine's bring long parts' bounds, loose by up to 12%
+// without it, to within 1% of the truth when asked to reach it (0.3% measured).
+BOOST_AUTO_TEST_CASE(fixed_degree_halvings_stay_tight) {
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int p = 4; p <= 15; ++p) {
+    std::vector<double> ratios;
+    const int curves = 12;
+    for (int k = 0; k < curves; ++k) {
+      const Bezier<3> c(test::random_poles<3>(rng, static_cast<std::size_t>(p + 1)));
+      const auto h = c.homogeneous();
+      {
+        const double u0 = 0.9 * unit(rng), u1 = u0 + 0.05 + 0.05 * unit(rng);
+        const Vec3 A = c.evaluate(u0), B = c.evaluate(u1);
+        const double truth = true_deviation(c, u0, u1, A, B), bound = chord_deviation_bound(c, u0, u1, A, B);
+        BOOST_TEST(bound >= truth * (1 - 1e-9), "degree " << p << " curve " << k);
+        ratios.push_back(bound / truth);
+      }
+      const double u0 = 0.5 * unit(rng), u1 = u0 + 0.3 + 0.2 * unit(rng);
+      const Vec3 A = c.evaluate(u0), B = c.evaluate(u1);
+      const double truth = true_deviation(c, u0, u1, A, B);
+      const auto part = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1);
+      const double refined = chord_deviation_bound<3>(std::span<const Vec<4>>(part), A, B, truth, 4);
+      BOOST_TEST(refined >= truth * (1 - 1e-9), "degree " << p << " curve " << k);
+      BOOST_TEST(refined <= truth * 1.01, "degree " << p << " curve " << k);
+    }
+    std::nth_element(ratios.begin(), ratios.begin() + curves / 2, ratios.end());
+    BOOST_TEST_MESSAGE("degree " << p << " median " << ratios[curves / 2]);
+    BOOST_TEST(ratios[curves / 2] <= 1.02, "degree " << p);
+  }
+}
+
 // Equal weights other than 1 (a polynomial curve written with w = 3): the same curve, so the
 // same bound as with w = 1, through each term that takes the constant weight out of its
 // divisions (the ratio of quadratics, the planar cubic, the quarters), in 2D and 3D.
