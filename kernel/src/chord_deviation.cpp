@@ -92,28 +92,42 @@ void halve(double* p, double* left, std::size_t m_any) {
 template <std::size_t M>
 std::array<double, 4> quarter_extremes(const double* q, std::size_t m_any, bool lowest) {
   if constexpr (M > 0) {
-    // The same halvings on values (no array in memory for the compiler to keep in step).
-    const auto halves = [](std::array<double, M> p) {  // {left, right}
-      std::array<std::array<double, M>, 2> out;
-      out[0][0] = p[0];
-      for (std::size_t r = 1; r < M; ++r) {
-        for (std::size_t i = 0; i + r < M; ++i) p[i] = 0.5 * (p[i] + p[i + 1]);
-        out[0][r] = p[0];
+    // The same halvings on values, the two halves' own halvings side by side (pairs: the
+    // same operations on each, which the compiler can do two at a time). Each level sums
+    // without the factor 1/2, which is put back once a coefficient leaves the triangle:
+    // 0.5 (a + b) level by level is 2^-r times the plain sums to the bit (scaling by a power
+    // of two commutes with rounding), and the chain of dependent operations is half as long.
+    constexpr auto power_of_half = [] {
+      std::array<double, M> t{};
+      t[0] = 1;
+      for (std::size_t r = 1; r < M; ++r) t[r] = 0.5 * t[r - 1];
+      return t;
+    }();
+    std::array<double, M> p;
+    std::copy(q, q + M, p.begin());
+    std::array<std::array<double, 2>, M> halves, lefts;  // [k][0]: [0, 1/2]'s, [k][1]: [1/2, 1]'s
+    halves[0][0] = p[0];
+    for (std::size_t r = 1; r < M; ++r) {
+      for (std::size_t i = 0; i + r < M; ++i) p[i] = p[i] + p[i + 1];
+      halves[r][0] = p[0] * power_of_half[r];
+    }
+    for (std::size_t i = 0; i < M; ++i) halves[i][1] = p[i] * power_of_half[M - 1 - i];
+    lefts[0] = halves[0];
+    for (std::size_t r = 1; r < M; ++r) {
+      for (std::size_t i = 0; i + r < M; ++i)
+        for (std::size_t k = 0; k < 2; ++k) halves[i][k] = halves[i][k] + halves[i + 1][k];
+      for (std::size_t k = 0; k < 2; ++k) lefts[r][k] = halves[0][k] * power_of_half[r];
+    }
+    for (std::size_t i = 0; i < M; ++i)
+      for (std::size_t k = 0; k < 2; ++k) halves[i][k] *= power_of_half[M - 1 - i];
+    // lefts: quarters 0 and 2, halves: quarters 1 and 3.
+    std::array<double, 2> e_left = lefts[0], e_right = halves[0];
+    for (std::size_t i = 1; i < M; ++i)
+      for (std::size_t k = 0; k < 2; ++k) {
+        e_left[k] = lowest ? std::min(e_left[k], lefts[i][k]) : std::max(e_left[k], lefts[i][k]);
+        e_right[k] = lowest ? std::min(e_right[k], halves[i][k]) : std::max(e_right[k], halves[i][k]);
       }
-      out[1] = p;
-      return out;
-    };
-    std::array<double, M> whole;
-    std::copy(q, q + M, whole.begin());
-    const auto [first, second] = halves(whole);
-    const auto [q0, q1] = halves(first);
-    const auto [q2, q3] = halves(second);
-    const auto extreme = [lowest](const std::array<double, M>& p) {
-      double e = p[0];
-      for (std::size_t i = 1; i < M; ++i) e = lowest ? std::min(e, p[i]) : std::max(e, p[i]);
-      return e;
-    };
-    return {extreme(q0), extreme(q1), extreme(q2), extreme(q3)};
+    return {e_left[0], e_right[0], e_left[1], e_right[1]};
   }
   const std::size_t m = M ? M : m_any;
   std::array<double, 4 * (M ? M : 32)> quarter;  // [0, 1/4), [1/4, 1/2), [1/2, 3/4), [3/4, 1], m each
@@ -434,12 +448,21 @@ double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, d
               int depth, std::span<Vec<D + 1>> scratch) {
   const std::size_t n = N ? N : h.size() - 1;
   const std::span<Vec<D + 1>> left = scratch.first(n + 1), right = scratch.subspan(n + 1, n + 1);
-  // de Casteljau at 1/2 (detail::de_casteljau_split_into), the triangle in `right`.
+  // de Casteljau at 1/2 (detail::de_casteljau_split_into), the triangle in `right`, on sums
+  // without the factor 1/2, put back as a point leaves the triangle (quarter_extremes: the
+  // same to the bit, half the chain of dependent operations).
   std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n + 1), right.begin());
   left[0] = right[0];
+  double half_power = 1;
   for (std::size_t r = 1; r <= n; ++r) {
-    for (std::size_t i = 0; i + r <= n; ++i) right[i] = 0.5 * right[i] + 0.5 * right[i + 1];
-    left[r] = right[0];
+    for (std::size_t i = 0; i + r <= n; ++i) right[i] += right[i + 1];
+    half_power *= 0.5;
+    left[r] = right[0] * half_power;
+  }
+  half_power = 1;
+  for (std::size_t i = n; i-- > 0;) {
+    half_power *= 0.5;
+    right[i] *= half_power;
   }
   if (homogeneous_distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
   double halves = 0;
