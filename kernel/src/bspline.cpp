@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "castel/collocation.hpp"
 #include "castel/compensated_de_boor.hpp"
 #include "castel/error.hpp"
 #include "castel/format.hpp"
