@@ -137,9 +137,30 @@ BOOST_AUTO_TEST_CASE(banded_solve_in_place_is_solve_banded) {
              "solve_banded: right-hand side has 60 values, 30 x 3 are needed");
 }
 
-// The workspace A2.3 is bspline.hpp's basis_function_derivatives operation for operation:
-// equal bits, for every order up to past the degree, one workspace reused across calls.
+// The workspace's single orders equal its every-order rows (which basis_function_derivatives
+// returns) bit for bit, up to past the degree, one workspace reused across calls; on a
+// Bézier knot vector they are the Bernstein polynomials and their derivatives
+// p (B_{r-1,p-1} - B_{r,p-1}), and the orders k >= 1 sum to 0 (partition of unity).
 BOOST_AUTO_TEST_CASE(basis_function_workspace_is_a2_3) {
+  for (int p = 1; p <= 9; ++p) {
+    std::vector<double> bezier_knots(static_cast<std::size_t>(p) + 1, 0.0);
+    bezier_knots.insert(bezier_knots.end(), static_cast<std::size_t>(p) + 1, 1.0);
+    BasisFunctionDerivatives basis(p, 2);
+    const auto W = static_cast<std::size_t>(p) + 1;
+    std::vector<double> orders(3 * W);
+    for (double t : {0.0, 0.125, 0.3, 0.5, 0.77, 1.0}) {
+      basis.all(p, t, 2, bezier_knots, orders);
+      const auto b = castel::bernstein_basis(p, t), lower = castel::bernstein_basis(p - 1, t);
+      double second_sum = 0;
+      for (std::size_t r = 0; r < W; ++r) {
+        BOOST_TEST(std::abs(orders[r] - b[r]) <= 1e-15, "p = " << p << " t = " << t << " r = " << r);
+        const double left = r == 0 ? 0.0 : lower[r - 1], right = r == W - 1 ? 0.0 : lower[r];
+        BOOST_TEST(std::abs(orders[W + r] - p * (left - right)) <= 1e-13 * p, "p = " << p << " t = " << t);
+        second_sum += orders[2 * W + r];
+      }
+      BOOST_TEST(std::abs(second_sum) <= 1e-12 * p * p, "p = " << p << " t = " << t);
+    }
+  }
   std::mt19937 rng(606);
   std::uniform_real_distribution<double> u(0, 1);
   for (int p = 1; p <= 7; ++p) {
