@@ -130,12 +130,10 @@ void CollocationRows::add(const BSpline<D>& shape, double t, int derivative, Sid
 
 template <int D>
 CollocationRow collocation_row(const BSpline<D>& shape, double t, int derivative, Side side) {
-  BasisFunctionDerivatives basis(shape.degree(), derivative);
-  const int span = shape.find_span(t, side);
-  CollocationRow row{static_cast<std::size_t>(span - shape.degree()),
-                     std::vector<double>(static_cast<std::size_t>(shape.degree()) + 1)};
-  basis.evaluate(span, t, derivative, shape.knots(), row.values);
-  return row;
+  CollocationRows one(shape.degree(), derivative, 1);
+  one.add(shape, t, derivative, side);
+  const auto values = one.values(0);
+  return {one.first(0), std::vector<double>(values.begin(), values.end())};
 }
 
 namespace {

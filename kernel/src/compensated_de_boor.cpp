@@ -88,19 +88,26 @@ void piece_derivatives(int p, std::span<const double> u, Scratch<Node<M>>& q, do
   for (auto& x : h) x = Node<M>{{}, {}};
   for (int j = 0; j <= std::min(k, p); ++j) {
     const int deg = p - j;
-    for (int i = 0; i <= deg; ++i) r[static_cast<std::size_t>(i)] = q[static_cast<std::size_t>(i)];
-    // Knot m of the derivative piece is u[m + j]; level s, pole i from deg down to s:
-    // alpha = (t - v[i-1]) / (v[i+deg-s] - v[i-1]) (The NURBS Book §3.2).
-    for (int s = 1; s <= deg; ++s)
-      for (int i = deg; i >= s; --i) {
-        DoubleDouble alpha(t);
-        if (!bezier) {
-          const double left = u[static_cast<std::size_t>(i - 1 + j)];
-          alpha = ratio(dd::two_sum(t, -left), u[static_cast<std::size_t>(i + deg - s + j)], left);
+    if (j == 0 && bezier && (t == 0 || t == 1)) {
+      // A Bézier curve at t = 0 or 1 is its end pole, (w P, w) exactly, as BSpline::evaluate
+      // is at a clamped end, whatever the other poles and weights: the triangle's error terms
+      // are plain sums, which a pole 1e40 times heavier than the end one leaves inexact.
+      h[0] = q[t == 0 ? 0 : static_cast<std::size_t>(p)];
+    } else {
+      for (int i = 0; i <= deg; ++i) r[static_cast<std::size_t>(i)] = q[static_cast<std::size_t>(i)];
+      // Knot m of the derivative piece is u[m + j]; level s, pole i from deg down to s:
+      // alpha = (t - v[i-1]) / (v[i+deg-s] - v[i-1]) (The NURBS Book §3.2).
+      for (int s = 1; s <= deg; ++s)
+        for (int i = deg; i >= s; --i) {
+          DoubleDouble alpha(t);
+          if (!bezier) {
+            const double left = u[static_cast<std::size_t>(i - 1 + j)];
+            alpha = ratio(dd::two_sum(t, -left), u[static_cast<std::size_t>(i + deg - s + j)], left);
+          }
+          affine_step(r[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i - 1)], alpha);
         }
-        affine_step(r[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i - 1)], alpha);
-      }
-    h[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(deg)];
+      h[static_cast<std::size_t>(j)] = r[static_cast<std::size_t>(deg)];
+    }
     if (j == std::min(k, p)) break;
     // Böhm: P^(j+1)_i = (p - j) (P^(j)_(i+1) - P^(j)_i) / (u_(i+p+1) - u_(i+j+1)), in local
     // indices u[i + p] - u[i + j]; the span lies inside every such interval, so none is 0.
@@ -134,11 +141,6 @@ int scale_exponent(double largest) {
 double scaled(double x, int e) { return e == 0 ? x : std::ldexp(x, e); }
 DoubleDouble scaled(const DoubleDouble& x, int e) { return {scaled(x.hi, e), scaled(x.lo, e)}; }
 
-// A Bézier curve at t = 0 or 1 is its end pole: returned exactly, as BSpline::evaluate does
-// at a clamped end, whatever the other poles and weights (the triangle's error terms there
-// are plain sums, which a pole 1e40 times heavier than the end one leaves inexact).
-bool bezier_end(std::span<const double> u, double t) { return u.empty() && (t == 0 || t == 1); }
-
 template <int D, class Out>
 void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
            std::span<const double> w, double t, std::span<Out> out) {
@@ -155,9 +157,7 @@ void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
     for (std::size_t i = 0; i < n; ++i)
       for (int c = 0; c < D; ++c) q[i].v[c] = scaled(P[i][c], -e[c]), q[i].e[c] = 0;
     Scratch<Node<D>> h(out.size());
-    const Node<D> end = q[t == 0 ? 0 : n - 1];
     piece_derivatives<D>(p, u, q, t, std::span(&h[0], out.size()));
-    if (bezier_end(u, t)) h[0] = end;
     for (std::size_t j = 0; j < out.size(); ++j)
       for (int c = 0; c < D; ++c) store<D>(out[j], c, scaled(dd::two_sum(h[j].v[c], h[j].e[c]), e[c]));
     return;
@@ -177,9 +177,7 @@ void piece(int p, std::span<const double> u, std::span<const Vec<D>> P,
     q[i].e[D] = 0;
   }
   Scratch<Node<D + 1>> h(out.size());
-  const Node<D + 1> end = q[t == 0 ? 0 : n - 1];
   piece_derivatives<D + 1>(p, u, q, t, std::span(&h[0], out.size()));
-  if (bezier_end(u, t)) h[0] = end;  // exactly the end pole's (w P, w)
   // C^(j) = (A^(j) - sum_{i=1..j} C(j,i) w^(i) C^(j-i)) / w (The NURBS Book eq. 4.8), in
   // double-double from the compensated sums.
   const auto dd_of = [&](std::size_t j, int c) { return dd::two_sum(h[j].v[c], h[j].e[c]); };

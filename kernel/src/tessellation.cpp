@@ -242,8 +242,7 @@ struct Tessellator {
 
   static double split_rounding_of(const BSpline<D>& c) {
     double coordinate = 0;
-    for (const auto& p : c.poles())
-      for (double x : p.c) coordinate = std::max(coordinate, std::abs(x));
+    for (const auto& p : c.poles()) coordinate = std::max(coordinate, max_abs(p));
     return 4.0 * (c.degree() + 2) * std::numeric_limits<double>::epsilon() * coordinate;
   }
 
