@@ -29,6 +29,21 @@ else()
                   "the tests that read them are skipped. Set CASTEL_REAL_DATA to their folder.")
 endif()
 
+# Every suite's main (main.cpp), compiled once, and the precompiled header every suite
+# reuses: Boost.Test's header alone is seconds of each suite's compile, twice over in CI
+# (the normal and the sanitizer builds). A suite with other compile options than these
+# would make GCC refuse the header, an error under -Werror (-Winvalid-pch), not a slow build.
+add_library(castel_test_main STATIC main.cpp)
+target_link_libraries(castel_test_main PUBLIC Boost::unit_test_framework PRIVATE castel_warnings)
+target_compile_definitions(castel_test_main PUBLIC BOOST_TEST_DYN_LINK)
+target_precompile_headers(castel_test_main PRIVATE <boost/test/unit_test.hpp>
+                          <algorithm> <array> <cmath> <cstddef> <filesystem> <fstream> <random>
+                          <sstream> <string> <vector>)
+
+# GCC 12 gives a false -Wmaybe-uninitialized inside boost::function for this file's
+# precondition decorator when Boost.Test comes precompiled (in /usr/include, not this file).
+set_source_files_properties(test_occt_real_files.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
 file(GLOB CASTEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${CASTEL_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -58,15 +73,18 @@ foreach(src ${CASTEL_TEST_SOURCES})
     # OCCT's own fitting (GeomAPI_PointsToBSpline) is the tests' peer: TKGeomAlgo.
     target_link_libraries(${name} PRIVATE castel::occt TKGeomBase TKGeomAlgo)
   endif()
-  target_link_libraries(${name} PRIVATE castel::kernel castel::json Boost::unit_test_framework
-                        castel_warnings)
-  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
-                             CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CASTEL_REAL_DATA="${CASTEL_REAL_DATA}")
+  target_link_libraries(${name} PRIVATE castel::kernel castel::json castel_test_main castel_warnings)
+  target_precompile_headers(${name} REUSE_FROM castel_test_main)
+  target_compile_definitions(${name} PRIVATE CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             CASTEL_REAL_DATA="${CASTEL_REAL_DATA}")
   set(_castel_test_args --log_level=message)
   if(CASTEL_SANITIZE AND name STREQUAL "test_cli")
-    # The same reason: `castel verify --random 40` is CGAL's exact arithmetic (290 s under
-    # ASan, 40% of test_cli). verify_on_real_files still runs verify under the sanitizers.
-    list(APPEND _castel_test_args "--run_test=!verify_passes_and_catches_a_perturbed_kernel")
+    # Left out under the sanitizers, for CI's time (test_cli is their longest suite):
+    # `castel verify --random 40` and verify on three real files are CGAL's exact arithmetic
+    # (290 s and 42 s under ASan); whether --jobs changes analyze's output (27 s) is not a
+    # memory question, and the batch of every real file still runs. The README tour still
+    # runs verify under the sanitizers.
+    list(APPEND _castel_test_args "--run_test=!verify_passes_and_catches_a_perturbed_kernel:!verify_on_real_files:!analyze_jobs_do_not_change_the_output")
   endif()
   add_test(NAME ${name} COMMAND ${name} ${_castel_test_args})
 endforeach()
@@ -88,24 +106,16 @@ if(TARGET test_samples)
   castel_test_with_occt(test_samples)
 endif()
 
-# The HTML report's test builds the page with the command-line tool's sources.
+# The HTML report's test builds the page with the command-line tool's report library.
 if(TARGET test_html_report)
-  find_package(fmt REQUIRED)
-  target_sources(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/html_report.cpp
-                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/svg_drawing.cpp
-                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp
-                 ${PROJECT_SOURCE_DIR}/plugins/cli/src/continuity_text.cpp)
-  target_include_directories(test_html_report PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
-  target_link_libraries(test_html_report PRIVATE fmt::fmt)
+  target_link_libraries(test_html_report PRIVATE castel_cli_report)
 endif()
 
 # The DRAW plugin's test runs DRAWEXE in batch mode through the build's castel-draw launcher
-# and measures the same files with the library (and the CLI's document_continuity.cpp).
+# and measures the same files with the library (and castel_cli_report's document_continuity.cpp).
 if(TARGET test_draw)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/draw_tmp)
-  target_sources(test_draw PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp)
-  target_include_directories(test_draw PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
-  target_link_libraries(test_draw PRIVATE castel::occt)
+  target_link_libraries(test_draw PRIVATE castel_cli_report castel::occt)
   target_compile_definitions(test_draw PRIVATE CASTEL_DRAW_LAUNCHER="$<TARGET_FILE_DIR:castel_draw>/castel-draw"
                              CASTEL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/draw_tmp"
                              CASTEL_TEST_DRAW_WITH_CGAL=$<BOOL:$<TARGET_EXISTS:castel_cgal>>)

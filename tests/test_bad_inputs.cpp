@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE bad_inputs
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/stat.h>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE basis_matrix
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>

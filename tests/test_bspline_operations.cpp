@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE bspline_operations
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
 #include <cmath>

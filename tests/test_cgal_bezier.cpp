@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE cgal_bezier
 #include <boost/test/unit_test.hpp>
 
 // The kernel's Bézier evaluators against castel::cgal's exact reference (the double poles,

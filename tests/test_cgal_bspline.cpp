@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE cgal_bspline
 #include <boost/test/unit_test.hpp>
 
 // castel::cgal's exact B-spline reference (double poles, weights, knots and t replayed as

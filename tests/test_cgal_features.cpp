@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE cgal_features
 #include <boost/test/unit_test.hpp>
 
 // castel::cgal's exact inflections and curvature extrema (exact polynomials, exact real roots

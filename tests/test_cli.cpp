@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE cli
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -40,7 +40,7 @@ Run cli(const std::string& args) {
 }
 
 std::string write_tmp(const std::string& name, const std::string& text) {
-  const std::string path = std::string(CASTEL_TEST_TMP) + "/" + name;
+  const std::string path = (std::filesystem::path(CASTEL_TEST_TMP) / name).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -861,7 +861,6 @@ BOOST_AUTO_TEST_CASE(tessellate_real_files, *boost::unit_test::precondition(cast
 // Batch runs of analyze: many files in parallel, STEP, IGES and BREP files each in a child
 // process, the results in the input order, a bad file reported and the others analysed.
 #include <cstdlib>
-#include <filesystem>
 #include <random>
 
 namespace {

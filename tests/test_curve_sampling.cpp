@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE curve_sampling
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE document_json
 #include <boost/test/unit_test.hpp>
 #include <cstring>
 #include <random>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE draw
 #include <BRep_Tool.hxx>
 #include <STEPControl_Reader.hxx>
 #include <TopExp_Explorer.hxx>

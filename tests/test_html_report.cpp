@@ -2,7 +2,6 @@
 // (data/samples/README.md): a well-formed page, one <svg> per view, every joint by its name,
 // the table worst first, nothing outside the page; the drawing module's additions
 // (svg_drawing.hpp); and, where Chromium is installed, a headless screenshot of the page.
-#define BOOST_TEST_MODULE html_report
 #include <sys/wait.h>
 
 #include <array>

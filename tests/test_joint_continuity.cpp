@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE joint_continuity
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <vector>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE numerical_edges
 #include <algorithm>
 #include <array>
 #include <boost/test/unit_test.hpp>

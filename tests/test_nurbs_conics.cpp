@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE nurbs_conics
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_bezier
 #include <boost/test/unit_test.hpp>
 
 #include <Geom2d_BezierCurve.hxx>

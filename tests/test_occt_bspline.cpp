@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_bspline
 #include <boost/test/unit_test.hpp>
 
 #include <Geom2d_BSplineCurve.hxx>

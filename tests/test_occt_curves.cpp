@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_curves
 #include <boost/test/unit_test.hpp>
 
 #include <GC_MakeArcOfCircle.hxx>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_fitting
 #include <boost/test/unit_test.hpp>
 
 #include <GeomAPI_PointsToBSpline.hxx>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_model
 #include <boost/test/unit_test.hpp>
 
 #include <BRepAdaptor_Curve.hxx>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_real_files
 #include <boost/test/unit_test.hpp>
 
 #include <BRepTools.hxx>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_tessellation
 // GCC 12 at -O2 sees boost::function's buffer in the precondition decorator as uninitialised
 // (a false positive in this file's static initialisation only).
 #pragma GCC diagnostic ignored "-Wuninitialized"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE occt_writing
 #include <boost/test/unit_test.hpp>
 
 #include <BRepTools.hxx>

@@ -2,7 +2,6 @@
 // has exactly the continuity the README states, at the occt and class-a presets, read from
 // the JSON, STEP and IGES files; the generator rebuilds the committed JSON bit for bit; the
 // STEP and IGES files keep every pole and knot bit for bit.
-#define BOOST_TEST_MODULE samples
 #include <boost/test/unit_test.hpp>
 
 #include <fstream>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE spline_families_interpolation
 #include <boost/test/unit_test.hpp>
 
 #include <cfloat>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE tessellation
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
 #include <cmath>

@@ -612,8 +612,8 @@ bool BSplineEvaluator<D>::within(std::span<const double> t) const {
 }
 
 // A chunk of 256 parameters of a curve of few pieces (a Bézier curve: ceil(p / 3) of
-// them), all in the domain: its points grouped by piece (a stable counting sort of their
-// indices), each group evaluated as a sorted run is, and the results put back in place.
+// them), all in the domain: its points grouped by piece (a counting sort of their indices),
+// each group evaluated as a sorted run is, and the results put back in place.
 // Per point the same operations as the scattered blocks, so the results are the same; the
 // coefficients are read once per group, not gathered point by point.
 template <int D>
@@ -631,12 +631,26 @@ void BSplineEvaluator<D>::grouped(std::span<const double> t, std::span<Vec<D>> o
     else
       for (std::size_t i = 0; i < chunk; ++i) piece[i] += t[i] > at;
   }
-  std::size_t start[few_pieces + 1] = {};
-  for (std::size_t i = 0; i < chunk; ++i) ++start[static_cast<std::size_t>(piece[i]) + 1];
-  for (std::size_t k = 0; k < few_pieces; ++k) start[k + 1] += start[k];
-  std::size_t next[few_pieces], order[chunk];
-  std::copy(start, start + few_pieces, next);
-  for (std::size_t i = 0; i < chunk; ++i) order[next[static_cast<std::size_t>(piece[i])]++] = i;
+  // A counting sort with four interleaved counters a piece (point i uses set i mod 4): with
+  // one set, each count waits on the store of the one before when neighbours share a
+  // piece, a store-to-load chain of about 5 cycles a point, most of a Bézier's time here.
+  constexpr std::size_t sets = 4;
+  static_assert(chunk % sets == 0);
+  std::size_t count[sets][few_pieces] = {};
+  for (std::size_t i = 0; i < chunk; i += sets)
+    for (std::size_t q = 0; q < sets; ++q) ++count[q][static_cast<std::size_t>(piece[i + q])];
+  std::size_t start[few_pieces + 1], next[sets][few_pieces], order[chunk];
+  std::size_t placed = 0;
+  for (std::size_t k = 0; k < few_pieces; ++k) {
+    start[k] = placed;
+    for (std::size_t q = 0; q < sets; ++q) {
+      next[q][k] = placed;
+      placed += count[q][k];
+    }
+  }
+  start[few_pieces] = placed;
+  for (std::size_t i = 0; i < chunk; i += sets)
+    for (std::size_t q = 0; q < sets; ++q) order[next[q][static_cast<std::size_t>(piece[i + q])]++] = i + q;
   double tg[chunk];
   Vec<D> og[chunk];
   for (std::size_t j = 0; j < chunk; ++j) tg[j] = t[order[j]];

@@ -7,6 +7,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)  # batch runs of analyze (Debian's libtbb-dev)
 
 file(GLOB CASTEL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The report's sources are castel_cli_report (report.cmake).
+list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "(document_continuity|continuity_text|html_report|svg_drawing)\\.cpp$")
 if(NOT TARGET castel_occt)
   list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "(model_input|model_json|command_read_model)\\.cpp$")
 endif()
@@ -14,8 +16,11 @@ if(NOT (TARGET castel_occt AND TARGET castel_cgal))
   list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "command_verify\\.cpp$")
 endif()
 add_executable(castel ${CASTEL_CLI_SOURCES})
-target_link_libraries(castel PRIVATE castel::kernel castel::json CLI11::CLI11 fmt::fmt
+target_link_libraries(castel PRIVATE castel_cli_report castel::kernel castel::json CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json TBB::tbb castel_warnings)
+# CLI11 (header only) is seconds of every command's compile; parsed once here.
+target_precompile_headers(castel PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h> <algorithm>
+                          <cmath> <filesystem> <iostream> <optional> <string> <vector>)
 # `analyze` with no FILE analyses the bundled sample.
 target_compile_definitions(castel PRIVATE CASTEL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/data/samples")
 if(TARGET castel_occt)

@@ -12,15 +12,13 @@ find_package(fmt REQUIRED)
 find_package(OpenCASCADE 7.6.3 REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms
              Visualization ApplicationFramework DataExchange Draw)
 
-# The joint table is measured and printed as `castel analyze` does it: the CLI's
-# document_continuity.cpp and continuity_text.cpp.
+# The joint table is measured and printed as `castel analyze` does it: castel_cli_report's
+# document_continuity.cpp and continuity_text.cpp (plugins/cli/report.cmake).
 file(GLOB CASTEL_DRAW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(castel_draw SHARED ${CASTEL_DRAW_SOURCES} ${PROJECT_SOURCE_DIR}/plugins/cli/src/document_continuity.cpp
-            ${PROJECT_SOURCE_DIR}/plugins/cli/src/continuity_text.cpp)
-target_include_directories(castel_draw PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
+add_library(castel_draw SHARED ${CASTEL_DRAW_SOURCES})
 target_include_directories(castel_draw SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 # Draw, DBRep, DrawTrSurf (TKDraw); BRepTools, BRep_Tool (TKBRep); projection (TKGeomAlgo).
-target_link_libraries(castel_draw PRIVATE castel::occt castel::kernel fmt::fmt castel_warnings TKDraw TKernel
+target_link_libraries(castel_draw PRIVATE castel_cli_report castel::occt castel::kernel fmt::fmt castel_warnings TKDraw TKernel
                       TKMath TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo)
 if(TARGET castel_cgal)  # castel_verify's exact part
   target_link_libraries(castel_draw PRIVATE castel::cgal)
