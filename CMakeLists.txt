@@ -39,7 +39,10 @@ if(CASTEL_SANITIZE)
   # sanitizers' instrumentation, falsely; the normal build keeps the warning.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1
                       -Wno-maybe-uninitialized)
-  add_link_options(-fsanitize=address,undefined)
+  # Not position-independent: UBSan's check data hold millions of pointers, which in a PIE
+  # are as many relative relocations to apply at every start (53 MB of them in castel: half
+  # a second a process, most of test_cli's time under the sanitizers).
+  add_link_options(-fsanitize=address,undefined -no-pie)
 endif()
 
 # Warnings for project code only; third-party headers come in as SYSTEM.

@@ -34,6 +34,15 @@ endif()
 # (the normal and the sanitizer builds). A suite with other compile options than these
 # would make GCC refuse the header, an error under -Werror (-Winvalid-pch), not a slow build.
 add_library(castel_test_main STATIC main.cpp)
+# Under the sanitizers the suites' own code is built at -O0, half the instrumented compile
+# (CI builds everything twice); the code they check is the libraries' (at -O1) or castel's
+# processes. The suites whose own code is the heavy part (dense sampling of the truth,
+# long double references, OCCT explorations) stay at -O1, without the shared header.
+set(CASTEL_TESTS_AT_O1 test_occt_model test_occt_tessellation test_fitting test_occt_continuity
+    test_occt_real_files test_numerical_edges)
+if(CASTEL_SANITIZE)
+  target_compile_options(castel_test_main PRIVATE -O0)
+endif()
 target_link_libraries(castel_test_main PUBLIC Boost::unit_test_framework PRIVATE castel_warnings)
 target_compile_definitions(castel_test_main PUBLIC BOOST_TEST_DYN_LINK)
 target_precompile_headers(castel_test_main PRIVATE <boost/test/unit_test.hpp>
@@ -74,7 +83,14 @@ foreach(src ${CASTEL_TEST_SOURCES})
     target_link_libraries(${name} PRIVATE castel::occt TKGeomBase TKGeomAlgo)
   endif()
   target_link_libraries(${name} PRIVATE castel::kernel castel::json castel_test_main castel_warnings)
-  target_precompile_headers(${name} REUSE_FROM castel_test_main)
+  if(CASTEL_SANITIZE AND name IN_LIST CASTEL_TESTS_AT_O1)
+    set_source_files_properties(${src} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  else()
+    target_precompile_headers(${name} REUSE_FROM castel_test_main)
+    if(CASTEL_SANITIZE)
+      target_compile_options(${name} PRIVATE -O0)
+    endif()
+  endif()
   target_compile_definitions(${name} PRIVATE CASTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              CASTEL_REAL_DATA="${CASTEL_REAL_DATA}")
   set(_castel_test_args --log_level=message)

@@ -8,6 +8,7 @@
 #include "castel/batch_evaluation.hpp"
 #include "castel/bezier.hpp"
 #include "castel/bspline.hpp"
+#include "castel/bspline_decomposition.hpp"
 #include "support.hpp"
 #include "support_bspline.hpp"
 
@@ -300,9 +301,10 @@ BOOST_AUTO_TEST_CASE(bezier_curves) {
     }
 }
 
-// The AVX2 + FMA build of the kernels (where the CPU has it) against the portable SSE2
-// one: within the bounds of each other (FMA rounds Horner's steps once), and not always
-// equal, or FMA would not be in use.
+// The AVX2 build of the kernels (where the CPU has it) against the portable SSE2 one:
+// points within the bounds of each other (D0 takes FMA there, rounding Horner's steps
+// once) and not always equal, or FMA would not be in use; derivatives (AVX2 without FMA)
+// equal bit for bit, rational ones included.
 BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
   const bool had_avx2 = detail::batch_evaluation_avx2();
   if (!detail::set_batch_evaluation_avx2(true)) {
@@ -362,10 +364,9 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
                               << worst_derivative << " ulps of their scale");
   BOOST_TEST(compared > 10000u);
   BOOST_TEST(points_differ > 0u);
-  BOOST_TEST(derivatives_differ > 0u);
+  BOOST_TEST(derivatives_differ == 0u);
   // Each build is within its bound of the reference, so within twice of the other.
   BOOST_TEST(worst_point <= 2 * rational_point_bound);
-  BOOST_TEST(worst_derivative <= 2 * derivative_bound);
 }
 
 // Unsorted parameters on a curve of few pieces (a Bézier curve) are grouped by piece per
@@ -394,5 +395,68 @@ BOOST_AUTO_TEST_CASE(grouped_chunks_give_the_single_point_results) {
   }
   detail::set_batch_evaluation_avx2(had_avx2);
   BOOST_TEST(compared >= 8400u);
+  BOOST_TEST(differ == 0u);
+}
+
+// Curves of at most 4 pieces at random parameters (AVX2 build: each lane's coefficients
+// picked by a permute, horner_lanes_avx2): the single point's results bit for bit, 2D and
+// 3D, rational or not, at the breaks and an ulp either side, both sides; a parameter outside
+// the domain in the middle of a chunk follows the policy there, and a NaN is refused.
+BOOST_AUTO_TEST_CASE(few_piece_curves_at_random_parameters_give_the_single_point_results) {
+  const bool had_avx2 = detail::batch_evaluation_avx2();
+  std::mt19937 rng(4669);
+  std::size_t compared = 0, differ = 0;
+  const auto check = [&]<int D>(const BSpline<D>& curve) {
+    const BSplineEvaluator<D> e(curve);
+    BOOST_TEST(e.piece_count() <= 4);
+    const Domain dom = curve.domain();
+    std::uniform_real_distribution<double> in(dom.first, dom.last);
+    std::vector<double> t(701);  // not a multiple of 4: a tail for the single-point path
+    for (double& x : t) x = in(rng);
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto& knots = curve.knots();
+    for (std::size_t k = 0, at = 10; k < knots.size() && at + 3 < t.size(); ++k, at += 7) {
+      if (knots[k] < dom.first || knots[k] > dom.last) continue;
+      t[at] = knots[k];
+      t[at + 1] = std::nextafter(knots[k], -inf);
+      t[at + 2] = std::nextafter(knots[k], inf);
+    }
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = std::clamp(t[i], dom.first, dom.last);
+    for (Side side : {Side::right, Side::left}) {
+      std::vector<Vec<D>> out(t.size());
+      e.evaluate(t, out, Extrapolation::error, side);
+      for (std::size_t i = 0; i < t.size(); ++i, ++compared) differ += !(out[i] == e.evaluate(t[i], Extrapolation::error, side));
+    }
+    // Outside the domain in the middle of a random chunk: clamp gives the end's point.
+    std::vector<double> outside = t;
+    outside[301] = dom.last + dom.length();
+    outside[302] = dom.first - dom.length();
+    std::vector<Vec<D>> out(t.size());
+    e.evaluate(outside, out, Extrapolation::clamp);
+    for (std::size_t i = 0; i < t.size(); ++i, ++compared)
+      differ += !(out[i] == e.evaluate(outside[i], Extrapolation::clamp));
+    outside[303] = std::numeric_limits<double>::quiet_NaN();
+    BOOST_TEST(test::error_message([&] { e.evaluate(outside, out, Extrapolation::clamp); }) ==
+               test::error_message([&] { (void)curve.evaluate(outside[303], Extrapolation::clamp); }));
+  };
+  for (bool avx2 : {false, true}) {
+    if (detail::set_batch_evaluation_avx2(avx2) != avx2) continue;  // no AVX2 here
+    for (int p : {1, 3, 5, 7, 9, 11, 12})  // 1 to 4 pieces
+      for (bool rational : {false, true}) {
+        check(to_bspline(test::random_scaled_bezier<3>(rng, p, rational)));
+        check(to_bspline(test::random_scaled_bezier<2>(rng, p, rational)));
+      }
+    for (int spans : {2, 3, 4})  // cubic B-splines of 2 to 4 spans, one piece each
+      for (bool rational : {false, true}) {
+        test::RandomBSpline options;
+        options.rational = rational;
+        options.weights = {0.5, 2};
+        options.min_spans = spans;
+        options.max_spans = spans;
+        check(test::random_bspline<3>(rng, 3, options));
+      }
+  }
+  detail::set_batch_evaluation_avx2(had_avx2);
+  BOOST_TEST(compared >= 60000u);
   BOOST_TEST(differ == 0u);
 }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <string>
 
@@ -56,20 +59,9 @@ bool piece_coefficients(int p, std::span<const double> knots, std::span<const Ve
   return finite;
 }
 
-// a b + c, rounded once (std::fma: the AVX2 build's vfmadd) or twice. Every multiply-add
-// of the kernels is written with it, so that no result depends on which products the
-// compiler would contract (it did so differently for blocks of 8 and for single points).
-template <bool Fused>
-inline double mul_add(double a, double b, double c) {
-  if constexpr (Fused)
-    return std::fma(a, b, c);
-  else
-    return a * b + c;
-}
-
 // Horner on B points of one piece: acc[m][l] = sum_j c_j x_l^j for each homogeneous
 // coordinate m, then the point (divided by w when rational).
-template <int D, int M, std::size_t B, bool F = false>
+template <int D, int M, std::size_t B>
 void horner_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                    Vec<D>* out) {
   double x[B];
@@ -81,7 +73,7 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m) {
       const double cj = c[j * M + m];
-      for (std::size_t l = 0; l < B; ++l) acc[m][l] = mul_add<F>(acc[m][l], x[l], cj);
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + cj;
     }
   if constexpr (M == D) {
     for (std::size_t l = 0; l < B; ++l)
@@ -94,7 +86,7 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
 
 // The same on B points each in its own piece (random parameters): coefficient c[l], centre
 // and inverse radius per point; the points' Horner chains are independent, so they overlap.
-template <int D, int M, std::size_t B, bool F = false>
+template <int D, int M, std::size_t B>
 void horner_scattered(const double* const* c, int p, const double* centre, const double* inverse_radius,
                       const double* t, Vec<D>* out) {
   double x[B];
@@ -105,7 +97,7 @@ void horner_scattered(const double* const* c, int p, const double* centre, const
     for (std::size_t l = 0; l < B; ++l) acc[m][l] = c[l][P * M + m];
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m)
-      for (std::size_t l = 0; l < B; ++l) acc[m][l] = mul_add<F>(acc[m][l], x[l], c[l][j * M + m]);
+      for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + c[l][j * M + m];
   for (std::size_t l = 0; l < B; ++l)
     for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
 }
@@ -138,12 +130,12 @@ bool ascending(std::span<const double> t) {
   return up;
 }
 
-template <int D, int M, bool F = false>
+template <int D, int M>
 void run_points(const double* c, int p, double centre, double inverse_radius, const double* t,
                 std::size_t n, Vec<D>* out) {
   std::size_t i = 0;
-  for (; i + block <= n; i += block) horner_points<D, M, block, F>(c, p, centre, inverse_radius, t + i, out + i);
-  for (; i < n; ++i) horner_points<D, M, 1, F>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i + block <= n; i += block) horner_points<D, M, block>(c, p, centre, inverse_radius, t + i, out + i);
+  for (; i < n; ++i) horner_points<D, M, 1>(c, p, centre, inverse_radius, t + i, out + i);
 }
 
 // Horner with derivatives (the Taylor shift's first K + 1 rows) on B points:
@@ -204,7 +196,7 @@ void horner_derivatives(const double* c, int p, int K, int k, double centre, dou
 // homogeneous coordinate at a time so that the K + 1 running sums stay in registers, every
 // loop bound but the degree known at compile time; then f^(q) = q! R^-q g_q and, when
 // rational, the quotient rule on the block.
-template <int D, int M, int K, std::size_t B, bool F = false>
+template <int D, int M, int K, std::size_t B>
 void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
                               const double* t, Vec<D>* out) {
   const auto P = static_cast<std::size_t>(p);
@@ -224,7 +216,7 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
       for (std::size_t l = 0; l < B; ++l) r[q][l] = top;
       for (std::size_t j = P - q; j-- > 0;) {
         const double cj = row[j * M + m];
-        for (std::size_t l = 0; l < B; ++l) r[q][l] = mul_add<F>(r[q][l], x[l], cj);
+        for (std::size_t l = 0; l < B; ++l) r[q][l] = r[q][l] * x[l] + cj;
       }
     }
     // Polynomial: f^(q) = q! R^-q g_q now. Rational: the homogeneous g_q stay as they are.
@@ -238,14 +230,34 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
     // f_q = (a_q - sum_{i=1..q} w_i f_{q-i}) / w_0, then f^(q) = q! R^-q f_q last. Each
     // product's only use is then a product, a store or one subtraction, so FMA contraction
     // (AVX2 build) is the same whatever the block size: sorted and unsorted runs agree.
-    for (std::size_t l = 0; l < B; ++l) inverse_w[l] = 1 / d[0][D][l];
-    for (int q = 0; q <= K; ++q)
-      for (std::size_t e = 0; e < D; ++e)
-        for (std::size_t l = 0; l < B; ++l) {
-          double v = d[q][e][l];
-          for (int i = 1; i <= q; ++i) v = mul_add<F>(-d[i][D][l], d[q - i][e][l], v);
-          d[q][e][l] = v * inverse_w[l];
+#if defined(__GNUC__)
+    if constexpr (B % 4 == 0) {
+      // A block in GCC's vector extension, whole rows of lanes: written as loops over the
+      // lanes, GCC 12 left it scalar, eight divisions a block (rational sorted D2 10.8 ns).
+      // Per lane the same IEEE operations in the same order as the single point below.
+      typedef double lanes __attribute__((vector_size(B * sizeof(double))));
+      lanes f[K + 1][M];  // (no function takes or returns these: that would change the ABI)
+      std::memcpy(f, d, sizeof f);
+      const lanes inverse = 1 / f[0][D];
+      std::memcpy(inverse_w, &inverse, sizeof inverse);
+      for (std::size_t q = 0; q <= static_cast<std::size_t>(K); ++q)
+        for (std::size_t e = 0; e < D; ++e) {
+          for (std::size_t i = 1; i <= q; ++i) f[q][e] -= f[i][D] * f[q - i][e];
+          f[q][e] *= inverse;
         }
+      std::memcpy(d, f, sizeof f);
+    } else
+#endif
+    {
+      for (std::size_t l = 0; l < B; ++l) inverse_w[l] = 1 / d[0][D][l];
+      for (std::size_t q = 0; q <= static_cast<std::size_t>(K); ++q)
+        for (std::size_t e = 0; e < D; ++e)
+          for (std::size_t l = 0; l < B; ++l) {
+            double v = d[q][e][l];
+            for (std::size_t i = 1; i <= q; ++i) v -= d[i][D][l] * d[q - i][e][l];
+            d[q][e][l] = v * inverse_w[l];
+          }
+    }
     // Orders above the degree: not 0 for a rational curve; f_q = -sum_{i=1..K} w_i f_{q-i}
     // / w_0 (the last K kept in f, by q mod 4).
     if (stride > K + 1)
@@ -257,15 +269,15 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
         for (std::size_t q = K + 1; q < stride; ++q) {
           Vec<D> v;
           for (std::size_t i = 1; i <= K; ++i)
-            for (std::size_t e = 0; e < D; ++e) v[e] = mul_add<F>(-d[i][D][l], f[(q - i) % 4][e], v[e]);
+            for (std::size_t e = 0; e < D; ++e) v[e] -= d[i][D][l] * f[(q - i) % 4][e];
           f[q % 4] = v * inverse_w[l];
           scale *= static_cast<double>(q) * inverse_radius;
           out[l * stride + q] = f[q % 4] * scale;
         }
       }
     for (int q = 1; q <= K; ++q)
-      for (std::size_t e = 0; e < D; ++e)
-        for (std::size_t l = 0; l < B; ++l) d[q][e][l] *= scales[q];
+        for (std::size_t e = 0; e < D; ++e)
+          for (std::size_t l = 0; l < B; ++l) d[q][e][l] *= scales[q];
   }
   for (std::size_t l = 0; l < B; ++l) {
     Vec<D>* o = out + l * stride;
@@ -291,13 +303,13 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
   }
 }
 
-template <int D, int M, int K, bool F = false>
+template <int D, int M, int K>
 void run_derivatives_fixed(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
                            const double* t, std::size_t n, Vec<D>* out) {
   std::size_t i = 0;
   for (; i + block <= n; i += block)
-    horner_derivatives_fixed<D, M, K, block, F>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
-  for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1, F>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+    horner_derivatives_fixed<D, M, K, block>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
+  for (; i < n; ++i) horner_derivatives_fixed<D, M, K, 1>(c, p, stride, centre, inverse_radius, t + i, out + i * stride);
 }
 
 // Runtime dispatch: the kernels compiled a second time for AVX2 and FMA (4 doubles per
@@ -309,10 +321,11 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
 //   acc * x + c and contracted by the compiler, its one product feeding one sum in every
 //   variant (the tests check the identity); explicit std::fma here stopped GCC 12 from
 //   vectorising the sorted run well (1.8 -> 4.5 ns).
-// - Rational derivatives: every multiply-add explicit (mul_add<true>), since contraction
-//   left to the compiler differed between blocks of 8 and single points.
-// - Polynomial derivatives: AVX2 without FMA (explicit FMA measured slower for them), so
-//   nothing is contracted and the results are SSE2's bit for bit.
+// - Derivatives: AVX2 without FMA, so nothing is contracted (contraction left to the
+//   compiler differed between blocks of 8 and single points) and the results are SSE2's
+//   bit for bit. Explicit std::fma is no way out: GCC 12 leaves the blocks' fixed-length
+//   lane loops of std::fma scalar (its SLP vectoriser takes a * b + c, not the call), which
+//   made the rational kernel, the one that used it, scalar: sorted D2 13.8 ns.
 // Measured here (EPYC, in cache): sorted D0 cubic 2.6 -> 1.8 ns, degree 7 3.8 -> 2.4,
 // rational 5.1 -> 2.9 (4-wide division); sorted D2 cubic 6.8 -> 5.1, rational 17.6 -> 13.8.
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -330,15 +343,61 @@ __attribute__((target("avx2,fma"), flatten)) void horner_scattered_avx2(const do
                                                                          const double* t, Vec<D>* out) {
   horner_scattered<D, M, block>(c, p, centre, inverse_radius, t, out);
 }
-template <int D, int M, int K>
-__attribute__((target("avx2,fma"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
-                                                                          double centre, double inverse_radius,
-                                                                          const double* t, std::size_t n, Vec<D>* out) {
-  run_derivatives_fixed<D, M, K, true>(c, p, stride, centre, inverse_radius, t, n, out);
+// Random parameters on a curve of at most 4 pieces (a Bézier curve up to degree 12): blocks
+// of 4 points, each lane's coefficients taken from the pieces' values side by side
+// (lanes_ table, 4 doubles per coefficient) by one cross-lane permute (vpermps), not
+// gathered point by point nor sorted by piece. Per lane the operations of horner_points,
+// the product-sum written as there (contracted alike), so the results are the single
+// point's bit for bit. N is the piece count. Returns how many points it evaluated: it stops
+// at a block with a point outside the domain (or NaN), and before the last 1 to 3 points.
+__attribute__((target("avx2,fma"), always_inline)) inline __m256d lane_values(const double* values, __m256i index) {
+  return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(_mm256_loadu_pd(values)), index));
 }
-// Polynomial derivatives: AVX2 without FMA, nothing to contract: the SSE2 results exactly.
+template <int D, int M, int N>
+__attribute__((target("avx2,fma"))) std::size_t horner_lanes_avx2(const double* lanes, int p, const double* breaks,
+                                                                  bool right, const double* t, std::size_t n,
+                                                                  Vec<D>* out) {
+  typedef double v4 __attribute__((vector_size(32)));
+  typedef long long i4 __attribute__((vector_size(32)));
+  const auto P = static_cast<std::size_t>(p);
+  const v4 first = _mm256_set1_pd(breaks[0]), last = _mm256_set1_pd(breaks[N]);
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const v4 tv = _mm256_loadu_pd(t + i);
+    if (_mm256_movemask_pd((v4)((tv >= first) & (tv <= last))) != 0xF) break;  // outside, or NaN
+    i4 piece = {0, 0, 0, 0};  // how many inner breaks are at or before t (Side::right), before it (left)
+    for (int k = 1; k < N; ++k) {
+      const v4 at = _mm256_set1_pd(breaks[k]);
+      piece -= right ? (i4)(tv >= at) : (i4)(tv > at);
+    }
+    // The permute's 32-bit indices: 2k and 2k + 1 for a lane in piece k.
+    const i4 odd = {1LL << 32, 1LL << 32, 1LL << 32, 1LL << 32};
+    const __m256i index = (__m256i)((piece << 1) | (piece << 33) | odd);
+    // The lane's centre and inverse radius, then its coefficients.
+    const v4 x = (tv - lane_values(lanes, index)) * lane_values(lanes + 4, index);
+    const double* c = lanes + 8;
+    v4 acc[M];
+    for (std::size_t m = 0; m < M; ++m) acc[m] = lane_values(c + (P * M + m) * 4, index);
+    for (std::size_t j = P; j-- > 0;)
+      for (std::size_t m = 0; m < M; ++m) acc[m] = acc[m] * x + lane_values(c + (j * M + m) * 4, index);
+    for (std::size_t l = 0; l < 4; ++l)
+      for (std::size_t d = 0; d < D; ++d) out[i + l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
+  }
+  return i;
+}
+template <int D, int M>
+std::size_t horner_lanes_dispatched(const double* lanes, int pieces, int p, const double* breaks, bool right,
+                                    const double* t, std::size_t n, Vec<D>* out) {
+  switch (pieces) {
+    case 1: return horner_lanes_avx2<D, M, 1>(lanes, p, breaks, right, t, n, out);
+    case 2: return horner_lanes_avx2<D, M, 2>(lanes, p, breaks, right, t, n, out);
+    case 3: return horner_lanes_avx2<D, M, 3>(lanes, p, breaks, right, t, n, out);
+    default: return horner_lanes_avx2<D, M, 4>(lanes, p, breaks, right, t, n, out);
+  }
+}
+// Derivatives: AVX2 without FMA, nothing to contract: the SSE2 results exactly.
 template <int D, int M, int K>
-__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2_unfused(const double* c, int p,
+__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p,
                                                                                   std::size_t stride, double centre,
                                                                                   double inverse_radius, const double* t,
                                                                                   std::size_t n, Vec<D>* out) {
@@ -382,9 +441,7 @@ template <int D, int M, int K>
 void run_derivatives_dispatched(const double* c, int p, std::size_t stride, double centre, double inverse_radius,
                                 const double* t, std::size_t n, Vec<D>* out) {
 #ifdef CASTEL_BATCH_AVX2
-  if (M != D && avx2_on()) return run_derivatives_fixed_avx2<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
-  if (M == D && avx2_on())
-    return run_derivatives_fixed_avx2_unfused<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
+  if (avx2_on()) return run_derivatives_fixed_avx2<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 #endif
   run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 }
@@ -464,6 +521,18 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
           for (std::size_t e = 0; e < M; ++e)
             derivative_coefficients_.push_back(binomial(static_cast<int>(j + q), static_cast<int>(q)) * c[(j + q) * M + e]);
     }
+  }
+  // Curves of at most 4 pieces: the pieces' values side by side, for random parameters.
+  if (piece_count() <= 4) {
+    const auto P = static_cast<std::size_t>(p), M = static_cast<std::size_t>(homogeneous_);
+    const auto last = static_cast<std::size_t>(piece_count()) - 1;
+    const auto side_by_side = [&](auto value) {
+      for (std::size_t k = 0; k < 4; ++k) lanes_.push_back(value(std::min(k, last)));
+    };
+    side_by_side([&](std::size_t k) { return centres_[k]; });
+    side_by_side([&](std::size_t k) { return inverse_radii_[k]; });
+    for (std::size_t i = 0; i < (P + 1) * M; ++i)
+      side_by_side([&](std::size_t k) { return coefficients_[k * per_piece + i]; });
   }
   const int count = piece_count();
   const auto buckets = static_cast<std::size_t>(2 * count);
@@ -606,8 +675,23 @@ void BSplineEvaluator<D>::for_each_run(std::span<const double> t, bool sorted, s
 
 template <int D>
 bool BSplineEvaluator<D>::within(std::span<const double> t) const {
+  std::size_t i = 0;
   bool inside = true;
-  for (double x : t) inside &= (x >= first_) & (x <= last_);  // false for NaN
+#if defined(__GNUC__)
+  // Two at a time in GCC's vector extension, as in ascending(): GCC 12 leaves the plain loop
+  // scalar, 10 instructions a point on a Bézier curve at random parameters.
+  typedef double pair __attribute__((vector_size(16)));
+  typedef long long mask __attribute__((vector_size(16)));
+  mask all = {-1, -1};
+  const pair lo = {first_, first_}, hi = {last_, last_};
+  for (; i + 2 <= t.size(); i += 2) {
+    pair x;
+    std::memcpy(&x, &t[i], sizeof x);
+    all &= (x >= lo) & (x <= hi);  // false for NaN
+  }
+  inside = (all[0] & all[1]) != 0;
+#endif
+  for (; i < t.size(); ++i) inside &= (t[i] >= first_) & (t[i] <= last_);
   return inside;
 }
 
@@ -618,7 +702,7 @@ bool BSplineEvaluator<D>::within(std::span<const double> t) const {
 // coefficients are read once per group, not gathered point by point.
 template <int D>
 template <class Kernel>
-void BSplineEvaluator<D>::grouped(std::span<const double> t, std::span<Vec<D>> out, Side side,
+void BSplineEvaluator<D>::grouped(std::span<const double> t, std::span<Vec<D>> out, Vec<D>* og, Side side,
                                   Kernel&& kernel) const {
   constexpr std::size_t chunk = 256;
   // The piece of t: how many inner breaks are at or before it (Side::right; before it,
@@ -652,7 +736,6 @@ void BSplineEvaluator<D>::grouped(std::span<const double> t, std::span<Vec<D>> o
   for (std::size_t i = 0; i < chunk; i += sets)
     for (std::size_t q = 0; q < sets; ++q) order[next[q][static_cast<std::size_t>(piece[i + q])]++] = i + q;
   double tg[chunk];
-  Vec<D> og[chunk];
   for (std::size_t j = 0; j < chunk; ++j) tg[j] = t[order[j]];
   for (std::size_t k = 0; k < static_cast<std::size_t>(piece_count()); ++k)
     if (start[k + 1] > start[k]) kernel(k, tg + start[k], start[k + 1] - start[k], og + start[k]);
@@ -678,6 +761,7 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
   };
   // Chunks: a sorted one by runs of pieces, any other by blocks of points each in its piece.
   constexpr std::size_t chunk = 256;
+  std::vector<Vec<D>> grouped_points;  // the grouped chunks' results, zeroed once, not per chunk
   for (std::size_t i0 = 0; i0 < t.size(); i0 += chunk) {
     const std::size_t n = std::min(chunk, t.size() - i0);
     const auto ts = t.subspan(i0, n);
@@ -686,8 +770,26 @@ void BSplineEvaluator<D>::evaluate(std::span<const double> t, std::span<Vec<D>> 
       runs(ts, true, os);
       continue;
     }
+#ifdef CASTEL_BATCH_AVX2
+    if (!lanes_.empty() && avx2_on()) {
+      const bool right = side == Side::right;
+      for (std::size_t i = 0; i < n;) {
+        const std::size_t m = n - i;
+        i += rational_ ? horner_lanes_dispatched<D, D + 1>(lanes_.data(), piece_count(), degree_, breaks_.data(),
+                                                           right, &ts[i], m, &os[i])
+                       : horner_lanes_dispatched<D, D>(lanes_.data(), piece_count(), degree_, breaks_.data(), right,
+                                                       &ts[i], m, &os[i]);
+        // The block it stopped at (the policy's path) or the last 1 to 3 points.
+        const std::size_t rest = std::min<std::size_t>(4, n - i);
+        runs(ts.subspan(i, rest), false, os.subspan(i, rest));
+        i += rest;
+      }
+      continue;
+    }
+#endif
     if (static_cast<std::size_t>(piece_count()) <= few_pieces && n == chunk && within(ts)) {
-      grouped(ts, os, side, [&](std::size_t P, const double* tp, std::size_t m, Vec<D>* o) {
+      grouped_points.resize(chunk);
+      grouped(ts, os, grouped_points.data(), side, [&](std::size_t P, const double* tp, std::size_t m, Vec<D>* o) {
         const double* c = coefficients_.data() + P * per_piece;
         if (rational_)
           run_points_dispatched<D, D + 1>(c, degree_, centres_[P], inverse_radii_[P], tp, m, o);

@@ -21,6 +21,11 @@ target_link_libraries(castel PRIVATE castel_cli_report castel::kernel castel::js
 # CLI11 (header only) is seconds of every command's compile; parsed once here.
 target_precompile_headers(castel PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h> <algorithm>
                           <cmath> <filesystem> <iostream> <optional> <string> <vector>)
+if(CASTEL_SANITIZE)
+  # The commands' own code at -O0 under the sanitizers: a third less instrumented compile
+  # (CI builds everything twice); the work they start is the libraries', at -O1.
+  target_compile_options(castel PRIVATE -O0)
+endif()
 # `analyze` with no FILE analyses the bundled sample.
 target_compile_definitions(castel PRIVATE CASTEL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/data/samples")
 if(TARGET castel_occt)

@@ -3,9 +3,9 @@
 // coefficients at the piece's centre in the local parameter x = (t - centre) / radius,
 // x in [-1, 1]; homogeneous (w P, w) for rational curves), and each run of parameters in
 // one piece is evaluated by Horner's scheme in blocks of points that the compiler vectorises
-// (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 and FMA run
-// where the CPU has them, chosen at run time: FMA changes the last bits now and then, not
-// the bounds below).
+// (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 run where the
+// CPU has it, chosen at run time, D0's with FMA: that changes its last bits now and then,
+// not the bounds below; derivatives are the same bit for bit in both builds).
 //
 // Pieces: every non-empty knot span is split into m = ceil(p / 3) equal pieces. On a piece
 // the terms |c_j x^j| then sum to at most (1 + 1/m)^p <= e^3 (below 14 for p <= 25) times
@@ -20,8 +20,8 @@
 // 25, 2D and 3D, clamped, unclamped and periodic, knots of every multiplicity, at knots and
 // an ulp either side (test_batch_evaluation): at most 0.97 ulp of S (eps S, eps = 2^-52).
 // Derivatives 1..3 (each by Horner on its own coefficients, C(j + q, q) c_{j+q}, rounded
-// once): measured at most 8.3 ulps (SSE2 build), 9.1 (AVX2 + FMA build) of the
-// derivative's largest |coordinate| over the curve. Rational curves (weights in [0.5, 2]):
+// once): measured at most 8.3 ulps of the derivative's largest |coordinate| over the
+// curve (both builds: their derivatives are the same). Rational curves (weights in [0.5, 2]):
 // the quotient adds a few u of the homogeneous value; measured 1.7 ulps of S. The test
 // asserts 2, 4 and 16 on both builds. BSpline::evaluate is nearly correctly rounded; the
 // batch is not, by these few ulps.
@@ -29,7 +29,9 @@
 // Parameters: sorted runs walk the pieces forward; any other order finds each piece by a
 // bucket table over the domain and a short branchless walk, then evaluates blocks of 8
 // points each in its own piece, or, on a curve of at most 9 pieces (a Bézier curve up to
-// degree 27), groups each chunk of 256 points by piece and evaluates the groups as runs.
+// degree 27), groups each chunk of 256 points by piece and evaluates the groups as runs;
+// in the AVX2 build a curve of at most 4 pieces (a Bézier curve up to degree 12) takes
+// blocks of 4 points instead, each lane's coefficients picked from the pieces' by a permute.
 // Outside the domain the Extrapolation policy acts as in BSpline::evaluate (same errors, same messages); a
 // parameter that stays outside (extend on a non-periodic curve) is evaluated by
 // BSpline::derivatives itself, since the power form is only accurate for |x| <= 1.
@@ -79,7 +81,7 @@ class BSplineEvaluator {
   bool within(std::span<const double> t) const;                         // all in the domain
   static constexpr std::size_t few_pieces = 9;  // up to this, unsorted chunks are grouped
   template <class Kernel>
-  void grouped(std::span<const double> t, std::span<Vec<D>> out, Side side, Kernel&& kernel) const;
+  void grouped(std::span<const double> t, std::span<Vec<D>> out, Vec<D>* scratch, Side side, Kernel&& kernel) const;
   template <class Kernel>
   void for_each_run(std::span<const double> t, bool sorted, std::size_t stride, std::span<Vec<D>> out,
                     Extrapolation policy, Side side, int k, Kernel&& kernel) const;
@@ -93,6 +95,7 @@ class BSplineEvaluator {
   std::vector<double> centres_, inverse_radii_;
   std::vector<double> coefficients_;  // piece, power j, coordinate: (p + 1) homogeneous_ per piece
   std::vector<double> derivative_coefficients_;  // per piece: coefficients_, then g_1..g_3's
+  std::vector<double> lanes_;  // up to 4 pieces: centres, inverse radii, each coefficient, 4 values each
   std::vector<int> bucket_first_;     // the piece holding each bucket's left end, and one more
   double bucket_scale_;               // buckets per unit of parameter
   std::vector<int> walk_start_;       // per bucket, a piece at or before any of its parameters'
@@ -103,10 +106,10 @@ class BSplineEvaluator {
 
 namespace detail {
 
-/// Whether the batch kernels run their AVX2 + FMA build (chosen once from the CPU; x86-64 with GCC
-/// or Clang) rather than the portable SSE2 one. Within either build sorted, unsorted and
-/// single-point results are identical; between them they may differ in the last bits (FMA);
-/// both meet the accuracy bounds above.
+/// Whether the batch kernels run their AVX2 build (FMA for D0; chosen once from the CPU; x86-64
+/// with GCC or Clang) rather than the portable SSE2 one. Within either build sorted, unsorted
+/// and single-point results are identical; between them points may differ in the last bits
+/// (FMA), derivatives do not; both meet the accuracy bounds above.
 bool batch_evaluation_avx2();
 /// For tests: allows (where the CPU has it) or forbids the AVX2 build; returns whether it
 /// now runs. Not thread-safe against concurrent evaluation.
