@@ -227,13 +227,12 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
   [[maybe_unused]] double inverse_w[B];
   if constexpr (M != D) {
     // The quotient rule on Taylor coefficients (Leibniz's rule divided by q!: no binomials):
-    // f_q = (a_q - sum_{i=1..q} w_i f_{q-i}) / w_0, then f^(q) = q! R^-q f_q last. Each
-    // product's only use is then a product, a store or one subtraction, so FMA contraction
-    // (AVX2 build) is the same whatever the block size: sorted and unsorted runs agree.
+    // f_q = (a_q - sum_{i=1..q} w_i f_{q-i}) / w_0, then f^(q) = q! R^-q f_q last.
 #if defined(__GNUC__)
     if constexpr (B % 4 == 0) {
       // A block in GCC's vector extension, whole rows of lanes: written as loops over the
-      // lanes, GCC 12 left it scalar, eight divisions a block (rational sorted D2 10.8 ns).
+      // lanes, GCC 12 left it scalar, eight divisions a block (rational sorted D2, in cache:
+      // 16.5 -> 11.5 ns a point).
       // Per lane the same IEEE operations in the same order as the single point below.
       typedef double lanes __attribute__((vector_size(B * sizeof(double))));
       lanes f[K + 1][M];  // (no function takes or returns these: that would change the ABI)
@@ -276,8 +275,8 @@ void horner_derivatives_fixed(const double* c, int p, std::size_t stride, double
         }
       }
     for (int q = 1; q <= K; ++q)
-        for (std::size_t e = 0; e < D; ++e)
-          for (std::size_t l = 0; l < B; ++l) d[q][e][l] *= scales[q];
+      for (std::size_t e = 0; e < D; ++e)
+        for (std::size_t l = 0; l < B; ++l) d[q][e][l] *= scales[q];
   }
   for (std::size_t l = 0; l < B; ++l) {
     Vec<D>* o = out + l * stride;
@@ -327,7 +326,8 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
 //   lane loops of std::fma scalar (its SLP vectoriser takes a * b + c, not the call), which
 //   made the rational kernel, the one that used it, scalar: sorted D2 13.8 ns.
 // Measured here (EPYC, in cache): sorted D0 cubic 2.6 -> 1.8 ns, degree 7 3.8 -> 2.4,
-// rational 5.1 -> 2.9 (4-wide division); sorted D2 cubic 6.8 -> 5.1, rational 17.6 -> 13.8.
+// rational 5.1 -> 2.9 (4-wide division); sorted D2 cubic 6.8 -> 5.1, rational 17.6 -> 13.8
+// (and to about 11 with the quotient rule in lanes, below).
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CASTEL_BATCH_AVX2 1
 template <int D, int M>
@@ -397,10 +397,9 @@ std::size_t horner_lanes_dispatched(const double* lanes, int pieces, int p, cons
 }
 // Derivatives: AVX2 without FMA, nothing to contract: the SSE2 results exactly.
 template <int D, int M, int K>
-__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p,
-                                                                                  std::size_t stride, double centre,
-                                                                                  double inverse_radius, const double* t,
-                                                                                  std::size_t n, Vec<D>* out) {
+__attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
+                                                                        double centre, double inverse_radius,
+                                                                        const double* t, std::size_t n, Vec<D>* out) {
   run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 }
 #endif
