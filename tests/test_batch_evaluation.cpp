@@ -303,8 +303,8 @@ BOOST_AUTO_TEST_CASE(bezier_curves) {
 
 // The AVX2 build of the kernels (where the CPU has it) against the portable SSE2 one:
 // points within the bounds of each other (D0 takes FMA there, rounding Horner's steps
-// once) and not always equal, or FMA would not be in use; derivatives (AVX2 without FMA)
-// equal bit for bit, rational ones included.
+// once) and, optimised, not always equal, or FMA would not be in use; derivatives (AVX2
+// without FMA) equal bit for bit, rational ones included.
 BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
   const bool had_avx2 = detail::batch_evaluation_avx2();
   if (!detail::set_batch_evaluation_avx2(true)) {
@@ -363,7 +363,11 @@ BOOST_AUTO_TEST_CASE(avx2_and_sse2_kernels_agree) {
                               << worst_point << " ulps, derivatives at " << derivatives_differ << ", by at most "
                               << worst_derivative << " ulps of their scale");
   BOOST_TEST(compared > 10000u);
+#ifdef NDEBUG
+  // Optimised builds (Release, -O3): GCC contracts D0's a x + c into FMA in the AVX2 build.
+  // The sanitizer build (Debug, -O1) does not contract, and then the builds agree.
   BOOST_TEST(points_differ > 0u);
+#endif
   BOOST_TEST(derivatives_differ == 0u);
   // Each build is within its bound of the reference, so within twice of the other.
   BOOST_TEST(worst_point <= 2 * rational_point_bound);

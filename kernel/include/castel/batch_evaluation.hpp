@@ -4,8 +4,9 @@
 // x in [-1, 1]; homogeneous (w P, w) for rational curves), and each run of parameters in
 // one piece is evaluated by Horner's scheme in blocks of points that the compiler vectorises
 // (plain SSE2 on any x86-64: no -march needed; the same loops built for AVX2 run where the
-// CPU has it, chosen at run time, D0's with FMA: that changes its last bits now and then,
-// not the bounds below; derivatives are the same bit for bit in both builds).
+// CPU has it, chosen at run time, D0's with FMA where the compiler contracts (GCC at -O2
+// and above): that changes its last bits now and then, not the bounds below; derivatives
+// are the same bit for bit in both builds).
 //
 // Pieces: every non-empty knot span is split into m = ceil(p / 3) equal pieces. On a piece
 // the terms |c_j x^j| then sum to at most (1 + 1/m)^p <= e^3 (below 14 for p <= 25) times
