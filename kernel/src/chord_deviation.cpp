@@ -323,6 +323,70 @@ void split_homogeneous(std::span<const Vec<D + 1>> h, double u, std::span<Vec<D 
 
 namespace {
 
+// The chord from A to B as a unit direction c and a length, and each pole against it:
+// Q = h / w as s = (Q - A).c along the chord and (Q - A) - s c across it. bound_of and
+// hull_bound share it, so that their farthest-pole terms are equal to the bit.
+template <int D>
+struct ChordFrame {
+  const Vec<D>& A;
+  double length;
+  Vec<D> c;
+
+  ChordFrame(const Vec<D>& a, const Vec<D>& B) : A(a) {
+    const Vec<D> chord = B - A;
+    length = norm(chord);
+    c = length > 0 ? chord * (1 / length) : chord;  // one division
+  }
+
+  // The pole's offset across the chord; `out`: how far s lies outside [0, length];
+  // `coordinate`: raised to the pole's largest coordinate.
+  Vec<D> across(const Vec<D + 1>& h, double& coordinate, double& out) const {
+    Vec<D> r;
+    const double w = h[D];
+    if (w == 1) {  // a polynomial piece's: no division (h_i / 1 is h_i exactly)
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+        coordinate = std::max(coordinate, std::abs(h[k]));
+        r[k] = h[k] - A[k];
+      }
+    } else {
+      const double inverse = 1 / w;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+        const double q = h[k] * inverse;
+        coordinate = std::max(coordinate, std::abs(q));
+        r[k] = q - A[k];
+      }
+    }
+    const double s = dot(r, c);
+    out = std::max(std::max(0.0, -s), s - length);
+    return r - s * c;
+  }
+};
+
+// The rounding allowance of the header's comment.
+double rounding_of(std::size_t n, double coordinate) {
+  return 8.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * coordinate;
+}
+
+// A chord of (nearly) no length, which bound_of measures from A alone.
+bool degenerate(double length, double coordinate) { return !(length > 1e-12 * coordinate) || length == 0; }
+
+// The farthest pole's distance to the segment plus the rounding: bound_of's own last term,
+// so never below it.
+template <int D, std::size_t N>
+double hull_bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
+  const std::size_t n = N ? N : h.size() - 1;
+  const ChordFrame<D> frame(A, B);
+  double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
+  double to_segment2 = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    double out;
+    const Vec<D> across = frame.across(h[i], coordinate, out);
+    to_segment2 = std::max(to_segment2, dot(across, across) + out * out);
+  }
+  if (degenerate(frame.length, coordinate)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(to_segment2) + rounding_of(n, coordinate);
+}
+
 // The bound, its quarter-by-quarter term computed only where the others are above
 // `tighten_above` (it costs as much as all of them together).
 template <int D, std::size_t N>
@@ -345,40 +409,24 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     w_large.resize(h.size());
     across = across_large.data(), w = w_large.data();
   }
-  const Vec<D> chord = B - A;
-  const double length = norm(chord);
-  const Vec<D> c = length > 0 ? chord * (1 / length) : chord;  // one division
+  const ChordFrame<D> frame(A, B);
+  const double length = frame.length;
   // One pass: each pole Q_i = h_i / w_i as s_i along the chord and W_i across it, in squares
   // until the end (one square root each, not one per pole).
   double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
   double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];
-    Vec<D> r;
-    if (w[i] == 1) {  // a polynomial piece's: no division (h_i / 1 is h_i exactly)
-      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
-        coordinate = std::max(coordinate, std::abs(h[i][k]));
-        r[k] = h[i][k] - A[k];
-      }
-    } else {
-      const double inverse = 1 / w[i];
-      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
-        const double q = h[i][k] * inverse;
-        coordinate = std::max(coordinate, std::abs(q));
-        r[k] = q - A[k];
-      }
-    }
-    const double s = dot(r, c);
-    const double out = std::max(std::max(0.0, -s), s - length);
+    double out;
+    across[i] = frame.across(h[i], coordinate, out);
     beyond = std::max(beyond, out);
-    across[i] = r - s * c;
     const double a2 = dot(across[i], across[i]);
     hull2 = std::max(hull2, a2);
     to_segment2 = std::max(to_segment2, a2 + out * out);
   }
-  const double rounding = 8.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * coordinate;
+  const double rounding = rounding_of(n, coordinate);
   // A chord of (nearly) no length: the distance to A, by the convex hull.
-  if (!(length > 1e-12 * coordinate) || length == 0) {
+  if (degenerate(length, coordinate)) {
     double to_A2 = 0;
     for (std::size_t i = 0; i <= n; ++i) {
       Vec<D> r;
@@ -498,6 +546,11 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
 }
 
 template <int D>
+double chord_hull_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
+  return with_degree(h.size() - 1, [&](auto degree) { return hull_bound_of<D, degree()>(h, A, B); });
+}
+
+template <int D>
 double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const Vec<D>& A, const Vec<D>& B) {
   const std::vector<Vec<D + 1>> h = curve.homogeneous();
   const auto part = restrict_homogeneous<D>(h, u0, u1);
@@ -516,6 +569,8 @@ template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&,
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);
 template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&, double, int);
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&, double, int);
+template double chord_hull_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&);
+template double chord_hull_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);
 template double chord_deviation_bound<2>(const Bezier<2>&, double, double, const Vec<2>&, const Vec<2>&);
 template double chord_deviation_bound<3>(const Bezier<3>&, double, double, const Vec<3>&, const Vec<3>&);
 

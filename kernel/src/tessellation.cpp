@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "castel/bounding_box.hpp"
 #include "castel/bezier_subdivision.hpp"
@@ -341,11 +343,24 @@ struct Tessellator {
   // chord holds after all: the hull terms are loose on long or unevenly parametrised
   // high-degree parts.
   // A start past chained splits adds their rounding (to the first part, which they made).
+  // A trial of several parts bounds them from the largest hull bound down, and stops where
+  // the next hull bound is no larger than the maximum so far (none after it could raise it):
+  // the same maximum, to the bit.
   double certify(const From& f, const Trial& t, const Vec<D>& B) const {
-    double e = 0;
+    const auto part_bound = [&](std::size_t i) {
+      return chord_deviation_bound<D>(t.part(i), f.A, B, options.tolerance, 4) + (i == 0 ? f.chained * split_rounding : 0.0);
+    };
+    if (t.count == 1) return part_bound(0);
+    thread_local std::vector<std::pair<double, std::size_t>> order;
+    order.clear();
     for (std::size_t i = 0; i < t.count; ++i)
-      e = std::max(e, chord_deviation_bound<D>(t.part(i), f.A, B, options.tolerance, 4) +
-                          (i == 0 ? f.chained * split_rounding : 0.0));
+      order.emplace_back(chord_hull_bound<D>(t.part(i), f.A, B) + (i == 0 ? f.chained * split_rounding : 0.0), i);
+    std::sort(order.begin(), order.end(), std::greater<>());
+    double e = 0;
+    for (const auto& [hull, i] : order) {
+      if (hull <= e) break;
+      e = std::max(e, part_bound(i));
+    }
     return e;
   }
 

@@ -61,6 +61,14 @@ template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
                              int depth);
 
+/// An upper bound on both chord_deviation_bound overloads above, at a fraction of their
+/// cost: the farthest control point's distance to the segment (the convex hull) plus the
+/// same rounding allowance, computed by the same operations, so never below them; infinity
+/// for a chord of (nearly) no length. A maximum over several parts need not bound a part
+/// whose hull bound is no larger than the maximum so far.
+template <int D>
+double chord_hull_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B);
+
 /// The same for `curve` over [u0, u1].
 template <int D>
 double chord_deviation_bound(const Bezier<D>& curve, double u0, double u1, const Vec<D>& A, const Vec<D>& B);
