@@ -182,9 +182,11 @@ double max_ratio_by_quarters(std::span<const double> c, std::span<const double> 
 // |W(u)| <= (ends + |S(u)| + max |rest_j|) / w, S(u) = 3u(1-u)((1-u) s1 + u s2), whose
 // largest |S| is at a root of S' = 3 (s1 + (2 s2 - 4 s1) u + 3 (s1 - s2) u^2): exact for a
 // planar piece (the rest is rounding). Lowers `bound` to it; true where the piece is planar
-// to 1e-3 of r, so that no other term could do better.
+// to 1e-3 of r, so that no other term could do better. Since also |W(u)| >= (|S(u)| - ends -
+// max |rest_j|) / w, `truth_above` gets how far across the curve strays at least (less
+// rounding), which no halving could go below.
 template <int D>
-bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double w, double& bound) {
+bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double w, double& bound, double& truth_above) {
   // The longer r by squares (one square root: sqrt is monotone).
   const double m1 = dot(r1, r1), m2 = dot(r2, r2), longer = std::sqrt(std::max(m1, m2));
   if (!(longer > 0)) return false;
@@ -207,6 +209,8 @@ bool planar_cubic_bound(const Vec<D>& r1, const Vec<D>& r2, double ends, double 
   }
   const double sum = ends + top + rest;
   bound = std::min(bound, (w == 1 ? sum : sum / w) * (1 + 1e-12));
+  const double least = top - ends - rest;
+  truth_above = (w == 1 ? least : least / w) * (1 - 1e-12);
   return rest <= 1e-3 * longer;
 }
 
@@ -390,7 +394,8 @@ double hull_bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D
 // The bound, its quarter-by-quarter term computed only where the others are above
 // `tighten_above` (it costs as much as all of them together).
 template <int D, std::size_t N>
-double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double tighten_above) {
+double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double tighten_above,
+                double* truth_above = nullptr) {
   const std::size_t n = N ? N : h.size() - 1;
   // Scratch: on the stack for a fixed degree, else kept between calls (a tessellation asks
   // for many thousands of bounds), fixed up to degree 31, so that it needs neither an
@@ -460,8 +465,10 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     const double b0 = w[0], b1 = w[n] - w[0] + h_min, b2 = -h_min;
     if (min_quadratic(b0, b1, b2) > 0)
       bound = std::min(bound, max_ratio(alpha, beta - alpha + g_max, -g_max, b0, b1, b2) * (1 + 1e-12));
+    double least = 0;
     const bool planar_cubic = n == 3 && w[0] == w[1] && w[1] == w[2] && w[2] == w[3] &&
-                              planar_cubic_bound<D>(r_cubic[0], r_cubic[1], std::max(alpha, beta), w[0], bound);
+                              planar_cubic_bound<D>(r_cubic[0], r_cubic[1], std::max(alpha, beta), w[0], bound, least);
+    if (truth_above && planar_cubic) *truth_above = least - rounding;
     // (sqrt(bound^2 + beyond^2) + rounding > tighten_above, without the square root.)
     const double quarters_above = tighten_above - rounding;
     if (!planar_cubic && n >= 3 && n < small &&
@@ -536,9 +543,11 @@ double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, con
                              int depth) {
   return with_degree(h.size() - 1, [&](auto degree) {
     constexpr std::size_t N = degree();
-    // Bounds well below refine_above are not tightened: 0.9 of it.
-    const double whole = bound_of<D, N>(h, A, B, 0.9 * refine_above);
-    if (whole <= refine_above || depth <= 0 || h.size() < 3) return whole;
+    // Bounds well below refine_above are not tightened: 0.9 of it. Nor those of a curve
+    // known to stray farther than refine_above (no halving can pass it).
+    double truth_above = 0;
+    const double whole = bound_of<D, N>(h, A, B, 0.9 * refine_above, &truth_above);
+    if (whole <= refine_above || depth <= 0 || h.size() < 3 || truth_above > refine_above) return whole;
     thread_local std::vector<Vec<D + 1>> scratch;
     scratch.resize(2 * h.size() * static_cast<std::size_t>(depth));
     return refine<D, N>(h, A, B, whole, refine_above, depth, std::span<Vec<D + 1>>(scratch));
