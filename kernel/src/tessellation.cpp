@@ -279,14 +279,14 @@ struct Tessellator {
     std::size_t k;
     std::vector<Vec<D + 1>> right;
     int chained = 0;  // the de Casteljau splits `right` is past the piece's own restriction
-    double ua = 0;    // a in the piece's own parameter (once a vertex, not once a trial)
+    double to_end = 0;  // 1 / (the piece's end - a): a trial end's parameter in `right`, by one product
   };
 
   void from(double a, const Vec<D>& A, From& f) const {
     f.a = a, f.A = A, f.k = piece_index(a), f.chained = 0;
     const Piece<D>& p = pieces[f.k];
-    f.ua = p.local(a);
-    restrict_homogeneous<D>(p.h, f.ua, 1.0, f.right);
+    f.to_end = a < p.last ? 1 / (p.last - a) : 0.0;
+    restrict_homogeneous<D>(p.h, p.local(a), 1.0, f.right);
   }
 
   From from(double a, const Vec<D>& A) const {
@@ -319,10 +319,9 @@ struct Tessellator {
   void cut(const From& f, double b, Trial& out) const {
     out.count = 0, out.size = f.right.size();
     const Piece<D>& first = pieces[f.k];
-    const double ua = f.ua;
     out.rest_end = std::numeric_limits<double>::quiet_NaN();
     if (b <= first.last || f.k + 1 == pieces.size()) {
-      const double v = ua < 1 ? (first.local(b) - ua) / (1 - ua) : 1.0;
+      const double v = f.to_end > 0 ? std::min((b - f.a) * f.to_end, 1.0) : 1.0;
       if (b < first.last && v > 0 && v < 1) {
         out.rest.resize(out.size);
         split_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), v, out.next(), std::span<Vec<D + 1>>(out.rest));
@@ -528,7 +527,7 @@ struct Tessellator {
       // its own), to a chain of chain_depth splits, the piece restricted afresh otherwise
       // (each split adds its rounding to the poles).
       if (trial.rest_end == lo && f.chained < chain_depth) {
-        f.a = lo, f.A = B_lo, f.ua = pieces[f.k].local(lo);
+        f.a = lo, f.A = B_lo, f.to_end = 1 / (pieces[f.k].last - lo);
         f.right.swap(trial.rest);
         trial.rest_end = std::numeric_limits<double>::quiet_NaN();
         ++f.chained;
