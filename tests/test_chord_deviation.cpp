@@ -248,3 +248,53 @@ BOOST_AUTO_TEST_CASE(split_is_the_two_restrictions) {
                    1e-12 * (1 + norm(at)), "trial " << trial);
   }
 }
+
+// chord_hull_bound: never below either bound (the tessellation skips a part whose hull bound
+// is no larger than the maximum so far, and must get the same maximum), the farthest pole's
+// distance to the segment plus the rounding allowance, and infinity for a chord of no length.
+// Degrees 1 to 20, rational or not, chords at the part's ends and off them.
+BOOST_AUTO_TEST_CASE(the_hull_bound_is_never_below_the_bound) {
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 240; ++trial) {
+    const int p = 1 + trial % 20;
+    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
+    const Bezier<3> c(poles, trial % 3 == 0 ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const auto h = c.homogeneous();
+    const double u0 = 0.5 * unit(rng), u1 = u0 + (trial % 2 ? 0.01 : 0.5) * unit(rng) + 1e-3;
+    const auto part = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1);
+    const std::span<const Vec<4>> s(part);
+    Vec3 A = c.evaluate(u0), B = c.evaluate(u1);
+    if (trial % 4 == 3) B = B + Vec3{{0.1, -0.2, 0.05}} * distance(A, B);  // off the part's end
+    const double hull = chord_hull_bound<3>(s, A, B);
+    BOOST_TEST(hull >= chord_deviation_bound<3>(s, A, B), "trial " << trial);
+    BOOST_TEST(hull >= chord_deviation_bound<3>(s, A, B, 0.0, 4), "trial " << trial);
+    double farthest = 0;
+    for (const auto& q : part)
+      farthest = std::max(farthest, test::distance_to_segment(Vec3{{q[0] / q[3], q[1] / q[3], q[2] / q[3]}}, A, B));
+    double size = 0;
+    for (const auto& q : poles) size = std::max(size, norm(q));
+    BOOST_TEST(hull >= farthest, "trial " << trial);
+    BOOST_TEST(hull <= farthest * (1 + 1e-12) + 1e-12 * size, "trial " << trial);
+  }
+  const std::vector<Vec<4>> line{Vec<4>{{0, 0, 0, 1}}, Vec<4>{{1, 1, 0, 1}}};
+  BOOST_TEST(std::isinf(chord_hull_bound<3>(std::span<const Vec<4>>(line), Vec3{{0, 0, 0}}, Vec3{{0, 0, 0}})));
+}
+
+// A planar cubic part known to stray past refine_above by its own planar split is not halved
+// (no halving could pass it): the refined bound is the whole one, and still above the truth,
+// for a part planar to within the split's 1e-3 (here 1e-5 of its size). This checks the
+// contract only: the halves' bounds of such a part are no lower than the whole's, so the
+// skip saves time without changing the value.
+BOOST_AUTO_TEST_CASE(a_planar_cubic_past_refine_above_is_not_halved) {
+  const Bezier<3> s({Vec3{{0, 0, 0}}, Vec3{{1, 2, 3e-5}}, Vec3{{2, -2, -3e-5}}, Vec3{{3, 0, 0}}});  // an S
+  const auto h = s.homogeneous();
+  const std::span<const Vec<4>> part(h);
+  const Vec3 A{{0, 0, 0}}, B{{3, 0, 0}};
+  const double truth = true_deviation(s, 0, 1, A, B), whole = chord_deviation_bound<3>(part, A, B);
+  BOOST_TEST(whole >= truth);
+  BOOST_TEST(whole <= truth * (1 + 1e-4));
+  const double refined = chord_deviation_bound<3>(part, A, B, 0.9 * truth, 4);
+  BOOST_TEST(refined == whole);
+  BOOST_TEST(refined >= truth);
+}
