@@ -34,13 +34,6 @@ auto with_degree(std::size_t n, F&& f) {
   return with_degree(n, f, std::make_index_sequence<fixed_degrees>{});
 }
 
-template <int D>
-double largest_coordinate(const Vec<D>& v) {
-  double m = 0;
-  for (double x : v.c) m = std::max(m, std::abs(x));
-  return m;
-}
-
 // The largest value on [0, 1] of f/g, f = a0 + a1 u + a2 u^2, g = b0 + b1 u + b2 u^2 > 0 there:
 // at an end or where f'g - fg' = (a1 b0 - a0 b1) + 2 (a2 b0 - a0 b2) u + (a2 b1 - a1 b2) u^2
 // vanishes (the cubic terms cancel).
@@ -380,7 +373,7 @@ template <int D, std::size_t N>
 double hull_bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
   const std::size_t n = N ? N : h.size() - 1;
   const ChordFrame<D> frame(A, B);
-  double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
+  double coordinate = std::max(max_abs(A), max_abs(B));
   double to_segment2 = 0;
   for (std::size_t i = 0; i <= n; ++i) {
     double out;
@@ -418,7 +411,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
   const double length = frame.length;
   // One pass: each pole Q_i = h_i / w_i as s_i along the chord and W_i across it, in squares
   // until the end (one square root each, not one per pole).
-  double coordinate = std::max(largest_coordinate(A), largest_coordinate(B));
+  double coordinate = std::max(max_abs(A), max_abs(B));
   double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];

@@ -70,8 +70,9 @@ double distance(const Vec<D>& a, const Vec<D>& b) {
 
 template <int D>
 double max_abs(const Vec<D>& a) {
+  // std::max, not std::fmax (a libm call): both pass over a NaN coordinate, since m starts at 0.
   double m = 0;
-  for (int i = 0; i < D; ++i) m = std::fmax(m, std::fabs(a[i]));
+  for (int i = 0; i < D; ++i) m = std::max(m, std::abs(a[i]));
   return m;
 }
 
