@@ -322,7 +322,7 @@ namespace {
 
 // The chord from A to B as a unit direction c and a length, and each pole against it:
 // Q = h / w as s = (Q - A).c along the chord and (Q - A) - s c across it. bound_of and
-// hull_bound share it, so that their farthest-pole terms are equal to the bit.
+// hull_bound_of share it, so that their farthest-pole terms are equal to the bit.
 template <int D>
 struct ChordFrame {
   const Vec<D>& A;
