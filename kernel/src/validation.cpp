@@ -15,7 +15,8 @@ void check_finite(double x, const std::string& what) {
 
 template <int D>
 void check_finite(const Vec<D>& p, const std::string& what) {
-  for (std::size_t j = 0; j < static_cast<std::size_t>(D); ++j) check_finite(p[j], fmt_index(what, j));
+  for (std::size_t j = 0; j < static_cast<std::size_t>(D); ++j)
+    if (!std::isfinite(p[j])) check_finite(p[j], fmt_index(what, j));  // formatted only for the message
 }
 
 void check_parameters(const std::vector<double>& params, std::size_t point_count,
@@ -24,7 +25,8 @@ void check_parameters(const std::vector<double>& params, std::size_t point_count
     throw Error(std::string(what) + ": " + std::to_string(point_count) +
                 " values are needed, one per point, got " + std::to_string(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i) {
-    check_finite(params[i], fmt_index(what, i));
+    // The name is formatted only for the message, as in check_points.
+    if (!std::isfinite(params[i])) check_finite(params[i], fmt_index(what, i));
     if (i > 0 && !(params[i] > params[i - 1]))
       throw Error(std::string(what) + " must be strictly increasing: " + fmt_index(what, i) +
                   " = " + fmt_number(params[i]) + " <= " + fmt_index(what, i - 1) + " = " +
