@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "castel/bspline_decomposition.hpp"
@@ -34,6 +35,14 @@ double true_deviation(const Bezier<D>& c, double u0, double u1, const Vec<D>& A,
     (f(x1) > f(x2) ? b : a) = f(x1) > f(x2) ? x2 : x1;
   }
   return std::max(worst, f(0.5 * (a + b)));
+}
+
+// A random Bézier curve of degree p in 3D (test::random_poles), rational (test::random_weights)
+// where asked: the poles drawn first, then the weights.
+Bezier<3> random_bezier(std::mt19937& rng, int p, bool rational) {
+  auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
+  auto weights = rational ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{};
+  return Bezier<3>(std::move(poles), std::move(weights));
 }
 
 }  // namespace
@@ -98,8 +107,7 @@ BOOST_AUTO_TEST_CASE(never_below_the_truth_and_close_to_it_on_short_ranges) {
   for (int trial = 0; trial < 600; ++trial) {
     const int p = 1 + trial % 12;
     const bool rational = trial % 3 == 0;
-    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
-    const Bezier<3> c(poles, rational ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const Bezier<3> c = random_bezier(rng, p, rational);
     const double u0 = unit(rng), w = trial % 2 == 0 ? 0.01 * unit(rng) + 1e-3 : unit(rng) * (1 - u0);
     const double u1 = std::min(1.0, u0 + w);
     if (!(u1 > u0)) continue;
@@ -107,7 +115,7 @@ BOOST_AUTO_TEST_CASE(never_below_the_truth_and_close_to_it_on_short_ranges) {
     const double bound = chord_deviation_bound(c, u0, u1, A, B);
     const double truth = true_deviation(c, u0, u1, A, B);
     double size = 0;
-    for (const auto& q : poles) size = std::max(size, distance(q, poles[0]));
+    for (const auto& q : c.poles()) size = std::max(size, distance(q, c.poles()[0]));
     BOOST_TEST(bound >= truth * (1 - 1e-9) - 1e-15 * size, "trial " << trial);
     // The hull: the farthest control point of the piece from the chord.
     const auto h = c.homogeneous();
@@ -135,8 +143,7 @@ BOOST_AUTO_TEST_CASE(degrees_past_the_fixed_loops) {
   for (int trial = 0; trial < 80; ++trial) {
     const int p = 13 + trial % 8;
     const bool rational = trial % 2 == 0;
-    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
-    const Bezier<3> c(poles, rational ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const Bezier<3> c = random_bezier(rng, p, rational);
     const double u0 = 0.9 * unit(rng), u1 = u0 + 0.1 * unit(rng) + 1e-3;
     const Vec3 A = c.evaluate(u0), B = c.evaluate(u1);
     const double truth = true_deviation(c, u0, u1, A, B);
@@ -229,8 +236,7 @@ BOOST_AUTO_TEST_CASE(split_is_the_two_restrictions) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 120; ++trial) {
     const int p = 1 + trial % 20;
-    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
-    const Bezier<3> c(poles, trial % 2 ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const Bezier<3> c = random_bezier(rng, p, trial % 2 != 0);
     const auto h = c.homogeneous();
     const double u = trial % 10 == 9 ? 1.0 : 0.02 + 0.96 * unit(rng);
     std::vector<Vec<4>> left(h.size()), right(h.size());
@@ -258,8 +264,7 @@ BOOST_AUTO_TEST_CASE(the_hull_bound_is_never_below_the_bound) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 240; ++trial) {
     const int p = 1 + trial % 20;
-    const auto poles = test::random_poles<3>(rng, static_cast<std::size_t>(p + 1));
-    const Bezier<3> c(poles, trial % 3 == 0 ? test::random_weights(rng, static_cast<std::size_t>(p + 1)) : std::vector<double>{});
+    const Bezier<3> c = random_bezier(rng, p, trial % 3 == 0);
     const auto h = c.homogeneous();
     const double u0 = 0.5 * unit(rng), u1 = u0 + (trial % 2 ? 0.01 : 0.5) * unit(rng) + 1e-3;
     const auto part = restrict_homogeneous<3>(std::span<const Vec<4>>(h), u0, u1);
@@ -273,7 +278,7 @@ BOOST_AUTO_TEST_CASE(the_hull_bound_is_never_below_the_bound) {
     for (const auto& q : part)
       farthest = std::max(farthest, test::distance_to_segment(Vec3{{q[0] / q[3], q[1] / q[3], q[2] / q[3]}}, A, B));
     double size = 0;
-    for (const auto& q : poles) size = std::max(size, norm(q));
+    for (const auto& q : c.poles()) size = std::max(size, norm(q));
     BOOST_TEST(hull >= farthest, "trial " << trial);
     BOOST_TEST(hull <= farthest * (1 + 1e-12) + 1e-12 * size, "trial " << trial);
   }
