@@ -521,7 +521,9 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
             derivative_coefficients_.push_back(binomial(static_cast<int>(j + q), static_cast<int>(q)) * c[(j + q) * M + e]);
     }
   }
-  // Curves of at most 4 pieces: the pieces' values side by side, for random parameters.
+#ifdef CASTEL_BATCH_AVX2
+  // Curves of at most 4 pieces: the pieces' values side by side, for random parameters
+  // (horner_lanes_avx2; no other build reads them).
   if (piece_count() <= 4) {
     const auto P = static_cast<std::size_t>(p), M = static_cast<std::size_t>(homogeneous_);
     const auto last = static_cast<std::size_t>(piece_count()) - 1;
@@ -533,6 +535,7 @@ BSplineEvaluator<D>::BSplineEvaluator(const BSpline<D>& curve)
     for (std::size_t i = 0; i < (P + 1) * M; ++i)
       side_by_side([&](std::size_t k) { return coefficients_[k * per_piece + i]; });
   }
+#endif
   const int count = piece_count();
   const auto buckets = static_cast<std::size_t>(2 * count);
   bucket_scale_ = static_cast<double>(buckets) / (last_ - first_);

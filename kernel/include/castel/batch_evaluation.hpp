@@ -96,7 +96,7 @@ class BSplineEvaluator {
   std::vector<double> centres_, inverse_radii_;
   std::vector<double> coefficients_;  // piece, power j, coordinate: (p + 1) homogeneous_ per piece
   std::vector<double> derivative_coefficients_;  // per piece: coefficients_, then g_1..g_3's
-  std::vector<double> lanes_;  // up to 4 pieces: centres, inverse radii, each coefficient, 4 values each
+  std::vector<double> lanes_;  // up to 4 pieces, AVX2 build: centres, inverse radii, each coefficient, 4 values each
   std::vector<int> bucket_first_;     // the piece holding each bucket's left end, and one more
   double bucket_scale_;               // buckets per unit of parameter
   std::vector<int> walk_start_;       // per bucket, a piece at or before any of its parameters'
