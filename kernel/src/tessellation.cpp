@@ -403,11 +403,29 @@ struct Tessellator {
   // that reaches the aim is about each chord's length times sqrt(aim tol / its bound), and
   // the new run's vertices drift only a little past the earlier ones, so that this,
   // interpolated between the chords, is a much nearer guess than the curvature's.
+  // A retry stops where it can no longer save the vertex: `slack[j]` estimates how much
+  // farther the earlier run's chords j to N - 2 could have reached (each chord's length times
+  // sqrt(retry_window tol / its bound) - 1, the sagitta's growth), and where the retry's lead
+  // over the earlier vertices plus give_up_margin times that (times the lead's pace so far,
+  // where it beats the estimate) stays short of the earlier run's last chord, it stops short
+  // of tb. On the real files' edges this halves the retries' trials and loses about one
+  // saved vertex in 25 (a retry that gains more than twice the estimate).
   struct Guide {
     const std::vector<double>& params;
     const std::vector<double>& bounds;
     std::size_t first;
+    std::span<const double> slack;
+    double last_chord;
   };
+  static constexpr double retry_window = 0.9997, give_up_margin = 2;
+
+  // Whether a retry guided by g, at lo after j chords, can no longer save the vertex.
+  static bool cannot_save(const Guide& g, std::size_t j, double lo) {
+    if (j >= g.slack.size()) return true;  // as many chords as the earlier run, short of its end
+    const double lead = lo - g.params[g.first + j], rest = g.slack[j], so_far = g.slack[0] - rest;
+    const double pace = so_far > 0 && lead > so_far ? lead / so_far : 1.0;
+    return lead + give_up_margin * pace * rest < g.last_chord;
+  }
 
   static constexpr int chain_depth = 8;  // the longest chain of splits before a fresh restriction
   void run(double tb, Tessellation<D>& out, double window = 0.99, const Guide* guide = nullptr) const {
@@ -523,6 +541,7 @@ struct Tessellator {
       }
       if (lo < tb && predicted > 0) correction = std::clamp((lo - a) / predicted, 0.25, 4.0);
       append(lo, B_lo, e_lo);
+      if (guide && lo < tb && cannot_save(*guide, out.params.size() - start, lo)) return;
       // The next start: the accepted trial's other side where it has one (no restriction of
       // its own), to a chain of chain_depth splits, the piece restricted afresh otherwise
       // (each split adds its rounding to the poles).
@@ -604,7 +623,7 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
   const Domain dom = curve.domain();
   // Scratch kept for the next tessellation on this thread: the placement grows `work`, which
   // is copied out at its exact size.
-  thread_local std::vector<double> forced;
+  thread_local std::vector<double> forced, slack;
   thread_local Tessellation<D> work, retry;
   // Forced vertices: the ends, knots of multiplicity >= degree, cusps.
   forced.assign(1, dom.first);
@@ -632,16 +651,26 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     if (work.params.size() > options.max_points) throw too_many();
     // Each chord of the 0.99 window may be up to 0.5% shorter than it could be: where the
     // last chord is shorter than that slack, the run again with a window of 0.9997, guided by
-    // this one's chords, may save its vertex.
+    // this one's chords, may save its vertex (unless the estimated slack, Guide, is less than
+    // half the last chord, or the retry finds it cannot).
     const std::size_t chords = work.params.size() - start;
     const double run_length = forced[r + 1] - forced[r], last = work.params.back() - work.params[work.params.size() - 2];
+    using Guide = typename Tessellator<D>::Guide;
     if (chords >= 2 && last <= 0.006 * run_length) {
+      slack.assign(chords, 0.0);
+      for (std::size_t j = chords - 1; j-- > 0;) {
+        const std::size_t i = start - 1 + j;
+        const double reach = std::sqrt(Tessellator<D>::retry_window * options.tolerance / work.deviation_bounds[i]);
+        slack[j] = slack[j + 1] + (work.params[i + 1] - work.params[i]) * (reach - 1);
+      }
+    }
+    if (chords >= 2 && last <= 0.006 * run_length && !(Tessellator<D>::give_up_margin * slack[0] < last)) {
       retry.params.assign(1, forced[r]);
       retry.points.assign(1, work.points[start - 1]);
       retry.deviation_bounds.clear();
-      const typename Tessellator<D>::Guide guide{work.params, work.deviation_bounds, start - 1};
-      tess.run(forced[r + 1], retry, 0.9997, &guide);
-      if (retry.params.size() - 1 < chords) {
+      const Guide guide{work.params, work.deviation_bounds, start - 1, slack, last};
+      tess.run(forced[r + 1], retry, Tessellator<D>::retry_window, &guide);
+      if (retry.params.back() == forced[r + 1] && retry.params.size() - 1 < chords) {
         work.params.resize(start), work.points.resize(start), work.deviation_bounds.resize(start - 1);
         work.params.insert(work.params.end(), retry.params.begin() + 1, retry.params.end());
         work.points.insert(work.points.end(), retry.points.begin() + 1, retry.points.end());
