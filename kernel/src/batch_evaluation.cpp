@@ -79,8 +79,13 @@ void horner_points(const double* c, int p, double centre, double inverse_radius,
     for (std::size_t l = 0; l < B; ++l)
       for (std::size_t d = 0; d < D; ++d) out[l][d] = acc[d][l];
   } else {
-    for (std::size_t l = 0; l < B; ++l)
-      for (std::size_t d = 0; d < D; ++d) out[l][d] = acc[d][l] / acc[D][l];
+    // One division a point: w's reciprocal, then D products (one rounding more than the
+    // quotient), as rational_run_avx2 does for four points at once, where dividing each
+    // coordinate made the divider the rational row's bottleneck.
+    for (std::size_t l = 0; l < B; ++l) {
+      const double inverse = 1 / acc[D][l];
+      for (std::size_t d = 0; d < D; ++d) out[l][d] = acc[d][l] * inverse;
+    }
   }
 }
 
@@ -98,8 +103,10 @@ void horner_scattered(const double* const* c, int p, const double* centre, const
   for (std::size_t j = P; j-- > 0;)
     for (std::size_t m = 0; m < M; ++m)
       for (std::size_t l = 0; l < B; ++l) acc[m][l] = acc[m][l] * x[l] + c[l][j * M + m];
-  for (std::size_t l = 0; l < B; ++l)
-    for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
+  for (std::size_t l = 0; l < B; ++l) {
+    const double inverse = M == D ? 1.0 : 1 / acc[M - 1][l];  // as horner_points
+    for (std::size_t d = 0; d < D; ++d) out[l][d] = M == D ? acc[d][l] : acc[d][l] * inverse;
+  }
 }
 
 // t[i] <= t[i + 1] throughout: sorted and free of NaN (std::is_sorted passes NaNs), so
@@ -327,13 +334,70 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
 //   made the rational kernel, the one that used it, scalar: sorted D2 13.8 ns.
 // Measured here (EPYC, in cache): sorted D0 cubic 2.6 -> 1.8 ns, degree 7 3.8 -> 2.4,
 // rational 5.1 -> 2.9 (4-wide division); sorted D2 cubic 6.8 -> 5.1, rational 17.6 -> 13.8
-// (and to about 11 with the quotient rule in lanes, below).
+// (and to about 11 with the quotient rule in lanes, below). Then (2048 sorted points, same
+// run): the rational D0 run in registers, rational_run_avx2, 2.0 -> 1.3 ns (cubic 1.25);
+// derivatives_avx2, sorted D2 cubic 5.9 -> 4.4, rational 10.1 -> 6.2.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CASTEL_BATCH_AVX2 1
+// Four points' coordinates (one register each) stored as the points, by a register transpose.
+__attribute__((target("avx2"), always_inline)) inline void store_points(__m256d x, __m256d y, double* o) {
+  const __m256d lo = _mm256_unpacklo_pd(x, y), hi = _mm256_unpackhi_pd(x, y);  // x0 y0 x2 y2, x1 y1 x3 y3
+  _mm256_storeu_pd(o, _mm256_permute2f128_pd(lo, hi, 0x20));
+  _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(lo, hi, 0x31));
+}
+__attribute__((target("avx2"), always_inline)) inline void store_points(__m256d x, __m256d y, __m256d z, double* o) {
+  const __m256d xy = _mm256_unpacklo_pd(x, y);      // x0 y0 x2 y2
+  const __m256d zx = _mm256_shuffle_pd(z, x, 0xA);  // z0 x1 z2 x3
+  const __m256d yz = _mm256_unpackhi_pd(y, z);      // y1 z1 y3 z3
+  _mm256_storeu_pd(o, _mm256_permute2f128_pd(xy, zx, 0x20));
+  _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(yz, xy, 0x30));
+  _mm256_storeu_pd(o + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
+}
+// A rational sorted run in blocks of 8 points, coordinates side by side: four Horner chains
+// per 4 points (GCC's own vectorisation of horner_points works in the points' layout, where
+// w is repeated beside each coordinate: 1.5 times the products and a division per
+// coordinate), one division per 4 points, and a transpose to the points. Per lane the
+// operations of horner_points in this build (acc x + c, then x (1 / w)), so that blocks, the
+// tail and single points agree bit for bit.
+template <int D>
+__attribute__((target("avx2,fma"), flatten)) void rational_run_avx2(const double* c, int p, double centre,
+                                                                 double inverse_radius, const double* t,
+                                                                 std::size_t n, Vec<D>* out) {
+  static_assert(sizeof(Vec<D>) == D * sizeof(double));
+  constexpr std::size_t M = D + 1;
+  const auto P = static_cast<std::size_t>(p);
+  const __m256d centre4 = _mm256_set1_pd(centre), inverse_radius4 = _mm256_set1_pd(inverse_radius);
+  const __m256d one = _mm256_set1_pd(1.0);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    __m256d x[2], acc[M][2];
+    for (std::size_t h = 0; h < 2; ++h)
+      x[h] = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(t + i + 4 * h), centre4), inverse_radius4);
+    for (std::size_t m = 0; m < M; ++m) acc[m][0] = acc[m][1] = _mm256_broadcast_sd(c + P * M + m);
+    for (std::size_t j = P; j-- > 0;)
+      for (std::size_t m = 0; m < M; ++m) {
+        const __m256d cj = _mm256_broadcast_sd(c + j * M + m);
+        // Written acc x + c, as in horner_points, and contracted (or not) alike: the Release
+        // build fuses both, the sanitizer build (-O1) neither.
+        for (std::size_t h = 0; h < 2; ++h) acc[m][h] = _mm256_add_pd(_mm256_mul_pd(acc[m][h], x[h]), cj);
+      }
+    for (std::size_t h = 0; h < 2; ++h) {
+      const __m256d inverse = _mm256_div_pd(one, acc[D][h]);
+      double* o = &out[i + 4 * h][0];
+      if constexpr (D == 2)
+        store_points(_mm256_mul_pd(acc[0][h], inverse), _mm256_mul_pd(acc[1][h], inverse), o);
+      else
+        store_points(_mm256_mul_pd(acc[0][h], inverse), _mm256_mul_pd(acc[1][h], inverse),
+                     _mm256_mul_pd(acc[2][h], inverse), o);
+    }
+  }
+  for (; i < n; ++i) horner_points<D, M, 1>(c, p, centre, inverse_radius, t + i, out + i);
+}
 template <int D, int M>
 __attribute__((target("avx2,fma"), flatten)) void run_points_avx2(const double* c, int p, double centre,
                                                                double inverse_radius, const double* t,
                                                                std::size_t n, Vec<D>* out) {
+  if constexpr (M != D) return rational_run_avx2<D>(c, p, centre, inverse_radius, t, n, out);
   run_points<D, M>(c, p, centre, inverse_radius, t, n, out);
 }
 template <int D, int M>
@@ -380,8 +444,12 @@ __attribute__((target("avx2,fma"))) std::size_t horner_lanes_avx2(const double* 
     for (std::size_t m = 0; m < M; ++m) acc[m] = lane_values(c + (P * M + m) * 4, index);
     for (std::size_t j = P; j-- > 0;)
       for (std::size_t m = 0; m < M; ++m) acc[m] = acc[m] * x + lane_values(c + (j * M + m) * 4, index);
+    if constexpr (M != D) {
+      const v4 inverse = 1 / acc[D];  // as horner_points
+      for (std::size_t d = 0; d < D; ++d) acc[d] *= inverse;
+    }
     for (std::size_t l = 0; l < 4; ++l)
-      for (std::size_t d = 0; d < D; ++d) out[i + l][d] = M == D ? acc[d][l] : acc[d][l] / acc[M - 1][l];
+      for (std::size_t d = 0; d < D; ++d) out[i + l][d] = acc[d][l];
   }
   return i;
 }
@@ -395,11 +463,87 @@ std::size_t horner_lanes_dispatched(const double* lanes, int pieces, int p, cons
     default: return horner_lanes_avx2<D, M, 4>(lanes, p, breaks, right, t, n, out);
   }
 }
+// Four points' W values (one register each, value k of point l in lane l of v[k]) stored as
+// the points' W consecutive doubles: 4 x 4 transposes, then pairs, then single values.
+template <std::size_t W>
+__attribute__((target("avx2"), always_inline)) inline void store_lanes(const __m256d* v, double* o) {
+  std::size_t k = 0;
+  for (; k + 4 <= W; k += 4) {
+    const __m256d t0 = _mm256_unpacklo_pd(v[k], v[k + 1]), t1 = _mm256_unpackhi_pd(v[k], v[k + 1]);
+    const __m256d t2 = _mm256_unpacklo_pd(v[k + 2], v[k + 3]), t3 = _mm256_unpackhi_pd(v[k + 2], v[k + 3]);
+    _mm256_storeu_pd(o + k, _mm256_permute2f128_pd(t0, t2, 0x20));
+    _mm256_storeu_pd(o + W + k, _mm256_permute2f128_pd(t1, t3, 0x20));
+    _mm256_storeu_pd(o + 2 * W + k, _mm256_permute2f128_pd(t0, t2, 0x31));
+    _mm256_storeu_pd(o + 3 * W + k, _mm256_permute2f128_pd(t1, t3, 0x31));
+  }
+  if (k + 2 <= W) {
+    const __m256d lo = _mm256_unpacklo_pd(v[k], v[k + 1]), hi = _mm256_unpackhi_pd(v[k], v[k + 1]);
+    _mm_storeu_pd(o + k, _mm256_castpd256_pd128(lo));
+    _mm_storeu_pd(o + W + k, _mm256_castpd256_pd128(hi));
+    _mm_storeu_pd(o + 2 * W + k, _mm256_extractf128_pd(lo, 1));
+    _mm_storeu_pd(o + 3 * W + k, _mm256_extractf128_pd(hi, 1));
+    k += 2;
+  }
+  if (k < W) {
+    const __m128d lo = _mm256_castpd256_pd128(v[k]), hi = _mm256_extractf128_pd(v[k], 1);
+    _mm_storel_pd(o + k, lo);
+    _mm_storeh_pd(o + W + k, lo);
+    _mm_storel_pd(o + 2 * W + k, hi);
+    _mm_storeh_pd(o + 3 * W + k, hi);
+  }
+}
+// Derivatives 0..K (no order above them asked) on blocks of 4 points: all (K + 1) M Horner
+// rows in registers, for a rational curve the quotient rule there, and a transpose to the
+// points (GCC 12 kept the rows of horner_derivatives_fixed on the stack and stored the
+// points two doubles at a time: sorted D2, in cache, rational 9.9 -> 6.3 ns a point). Per
+// lane the operations of horner_derivatives_fixed, unfused (AVX2 without FMA), in the same
+// order: the SSE2 results bit for bit.
+template <int D, int M, int K>
+__attribute__((target("avx2"), flatten)) void derivatives_avx2(const double* c, int p, double centre,
+                                                            double inverse_radius, const double* t, std::size_t n,
+                                                            Vec<D>* out) {
+  static_assert(sizeof(Vec<D>) == D * sizeof(double));
+  constexpr std::size_t W = (K + 1) * D;
+  const auto P = static_cast<std::size_t>(p);
+  double scales[K + 1];  // q! R^-q, as horner_derivatives_fixed
+  scales[0] = 1;
+  for (int q = 1; q <= K; ++q) scales[q] = scales[q - 1] * (static_cast<double>(q) * inverse_radius);
+  const __m256d centre4 = _mm256_set1_pd(centre), inverse_radius4 = _mm256_set1_pd(inverse_radius);
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d x = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(t + i), centre4), inverse_radius4);
+    __m256d r[K + 1][M];
+    const double* row = c;
+    for (std::size_t q = 0; q <= static_cast<std::size_t>(K); row += (P - q + 1) * M, ++q) {
+      for (std::size_t m = 0; m < M; ++m) r[q][m] = _mm256_broadcast_sd(row + (P - q) * M + m);
+      for (std::size_t j = P - q; j-- > 0;)
+        for (std::size_t m = 0; m < M; ++m)
+          r[q][m] = _mm256_add_pd(_mm256_mul_pd(r[q][m], x), _mm256_broadcast_sd(row + j * M + m));
+    }
+    [[maybe_unused]] __m256d inverse;
+    if constexpr (M != D) inverse = _mm256_div_pd(_mm256_set1_pd(1.0), r[0][D]);
+    __m256d v[W];
+    for (std::size_t q = 0; q <= static_cast<std::size_t>(K); ++q)
+      for (std::size_t e = 0; e < static_cast<std::size_t>(D); ++e) {
+        if constexpr (M != D) {
+          __m256d f = r[q][e];
+          for (std::size_t k = 1; k <= q; ++k) f = _mm256_sub_pd(f, _mm256_mul_pd(r[k][D], r[q - k][e]));
+          r[q][e] = _mm256_mul_pd(f, inverse);
+        }
+        v[q * D + e] = q == 0 ? r[q][e] : _mm256_mul_pd(r[q][e], _mm256_set1_pd(scales[q]));
+      }
+    store_lanes<W>(v, &out[i * (K + 1)][0]);
+  }
+  for (; i < n; ++i)
+    horner_derivatives_fixed<D, M, K, 1>(c, p, K + 1, centre, inverse_radius, t + i, out + i * (K + 1));
+}
 // Derivatives: AVX2 without FMA, nothing to contract: the SSE2 results exactly.
 template <int D, int M, int K>
 __attribute__((target("avx2"), flatten)) void run_derivatives_fixed_avx2(const double* c, int p, std::size_t stride,
                                                                         double centre, double inverse_radius,
                                                                         const double* t, std::size_t n, Vec<D>* out) {
+  if constexpr (K > 0)
+    if (stride == K + 1) return derivatives_avx2<D, M, K>(c, p, centre, inverse_radius, t, n, out);
   run_derivatives_fixed<D, M, K>(c, p, stride, centre, inverse_radius, t, n, out);
 }
 #endif
