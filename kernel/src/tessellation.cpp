@@ -375,17 +375,25 @@ struct Tessellator {
   double f_span(const From& f) const { return pieces[f.k].last - f.a; }
 
   // The step whose sagitta k |C'|^2 dt^2 / 8 is `aim`, from the curvature at the start of f's
-  // piece part (its first three poles); the rest of the piece where it is straight there.
-  double predicted_step(const From& f, double aim) const {
+  // piece part (its first three poles), past the piece's end if it comes to that (a step
+  // cut at the piece's end made a short first trial, and a correction for the next chord
+  // that said nothing of the curvature); `curved` false and the rest of the piece where it
+  // is straight there.
+  struct Prediction {
+    double step;
+    bool curved;
+  };
+  Prediction predicted_step(const From& f, double aim) const {
     const auto& r = f.right;
     const double span = f_span(f);
-    if (r.size() < 3 || !(span > 0)) return span;
+    if (r.size() < 3 || !(span > 0)) return {span, false};
     const double n = static_cast<double>(r.size() - 1);
     const auto [c, d1, d2] = quotient_rule<D>(r[0], n * (r[1] - r[0]), n * (n - 1) * (r[2] - 2.0 * r[1] + r[0]));
     const double speed2 = dot(d1, d1), across = cross_norm(d1, d2);
-    if (!(across > 0 && speed2 > 0)) return span;
+    if (!(across > 0 && speed2 > 0)) return {span, false};
     // k |C'|^2 = |C' x C''| / |C'|: dv = sqrt(8 aim |C'| / |C' x C''|).
-    return span * std::min(1.0, std::sqrt(8 * aim * std::sqrt(speed2) / across));
+    const double step = span * std::sqrt(8 * aim * std::sqrt(speed2) / across);
+    return std::isfinite(step) && step > 0 ? Prediction{step, true} : Prediction{span, false};
   }
 
   // The fewest chords over [ta, tb] whose bounds are within the tolerance, greedily: from
@@ -451,9 +459,15 @@ struct Tessellator {
       cut(f, tb, trial);
       if (const double e = certify(f, trial, B); e <= tol) return append(tb, B, e);
     }
-    // The last full step over its prediction: neighbouring chords see about the same error of
-    // the curvature model, so the next first trial is corrected by it.
-    double correction = 1;
+    // The last chords' steps to the aim over their predictions: neighbouring chords see about
+    // the same error of the curvature model, changing smoothly along the curve, so the next
+    // first trial is corrected by it, extrapolated linearly from the last two. (Each accepted
+    // chord's bound lies anywhere in the window: the step that would have met the aim,
+    // sqrt(aim tol / bound) times it, not the step itself. Without the aim and the trend, a
+    // first trial repeated the last chord's bound, out of the window where that was near its
+    // edge, and fell about 2% short where the curvature grew along the curve.)
+    double correction = 1, earlier_correction = 1;
+    int corrections = 0;  // consecutive chords with a correction (from a curvature)
     std::size_t at = guide ? guide->first : 0;  // the guide's chord at the vertex
     while (f.a < tb) {
       if (out.params.size() - start > options.max_points) return;  // the caller reports the count
@@ -464,8 +478,9 @@ struct Tessellator {
       Vec<D> B_lo, B_trial;
       // (tb itself, not min(x, tb): the run's end may be -0.0, which min would not return.)
       const auto upto_end = [tb](double x) { return x < tb ? x : tb; };
-      const double predicted = predicted_step(f, aim * tol);
-      double x = upto_end(a + correction * predicted);
+      const auto [predicted, curved] = predicted_step(f, aim * tol);
+      const double corrected = corrections >= 2 ? std::clamp(2 * correction - earlier_correction, 0.25, 4.0) : correction;
+      double x = upto_end(a + corrected * predicted);
       if (guide) {
         // The earlier run's chord i holding a, and its next one (not the run's last chord,
         // whose bound says nothing of the step).
@@ -483,7 +498,7 @@ struct Tessellator {
       // prediction), beta from a trial of step d1 (root sqrt(e1)); the bound grows faster than
       // the sagitta's d^2 where the curvature grows or the hull terms take over. The step
       // where the model reaches the target, or the linear model's without a curvature.
-      const double alpha = predicted < f_span(f) ? target / predicted : 0.0;
+      const double alpha = curved ? target / predicted : 0.0;
       const auto model_step = [&](double d1, double root) {
         const double beta = (root - alpha * d1) / (d1 * d1), disc = alpha * alpha + 4 * beta * target;
         if (!(alpha > 0) || !(disc > 0)) return d1 * target / root;
@@ -539,7 +554,13 @@ struct Tessellator {
         if (!(b > a)) throw Error("tolerance = " + fmt_number(tol) + ": no chord from t = " + fmt_number(a) + " holds it");
         lo = b, B_lo = vertex(b), e_lo = bound(a, f.A, b, B_lo);
       }
-      if (lo < tb && predicted > 0) correction = std::clamp((lo - a) / predicted, 0.25, 4.0);
+      if (lo < tb && curved && e_lo > 0) {
+        earlier_correction = correction;
+        correction = std::clamp((lo - a) / predicted * std::sqrt(aim * tol / e_lo), 0.25, 4.0);
+        ++corrections;
+      } else {
+        corrections = 0;
+      }
       append(lo, B_lo, e_lo);
       if (guide && lo < tb && cannot_save(*guide, out.params.size() - start, lo)) return;
       // The next start: the accepted trial's other side where it has one (no restriction of

@@ -5,8 +5,9 @@
 // Placement: greedily, from each vertex the farthest next one whose chord's certified bound
 // is within the tolerance (accepted from 0.99 of it), which for bounds that grow with the
 // chord gives the fewest chords (the interval-covering argument). The first trial comes from
-// the curvature at the vertex (a chord's sagitta is k ds^2 / 8), the next from sqrt(bound)
-// growing linearly with the step, then regula falsi. Each run between forced vertices is
+// the curvature at the vertex (a chord's sagitta is k ds^2 / 8), corrected by how far the
+// last two chords' steps to the aim were from their predictions (the trend extrapolated),
+// the next from sqrt(bound) growing linearly with the step, then regula falsi. Each run between forced vertices is
 // first tried as one chord (a bound need not grow with the chord). Where a part's bound is
 // over the tolerance but within 4 times it, the part is halved (up to 4 times) and the larger
 // half bound taken. The count is compared with the asymptotic optimum
