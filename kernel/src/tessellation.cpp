@@ -426,6 +426,11 @@ struct Tessellator {
     double last_chord;
   };
   static constexpr double retry_window = 0.9997, give_up_margin = 2;
+  // A retry places the whole run again, at about 1.4 trials a chord in its narrow window, to
+  // save one vertex: past 32 chords that is under 3% of the run's for as much work as the
+  // run. On the real files at 1e-4 the retries of longer runs took 9% of the time and saved
+  // 0.09% of the points.
+  static constexpr std::size_t retry_most_chords = 32;
 
   // Whether a retry guided by g, at lo after j chords, can no longer save the vertex.
   static bool cannot_save(const Guide& g, std::size_t j, double lo) {
@@ -673,11 +678,12 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     // Each chord of the 0.99 window may be up to 0.5% shorter than it could be: where the
     // last chord is shorter than that slack, the run again with a window of 0.9997, guided by
     // this one's chords, may save its vertex (unless the estimated slack, Guide, is less than
-    // half the last chord, or the retry finds it cannot).
+    // half the last chord, or the retry finds it cannot). Not past retry_most_chords.
     const std::size_t chords = work.params.size() - start;
     const double run_length = forced[r + 1] - forced[r], last = work.params.back() - work.params[work.params.size() - 2];
     using Guide = typename Tessellator<D>::Guide;
-    if (chords >= 2 && last <= 0.006 * run_length) {
+    const bool may_retry = chords >= 2 && chords <= Tessellator<D>::retry_most_chords && last <= 0.006 * run_length;
+    if (may_retry) {
       slack.assign(chords, 0.0);
       for (std::size_t j = chords - 1; j-- > 0;) {
         const std::size_t i = start - 1 + j;
@@ -685,7 +691,7 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
         slack[j] = slack[j + 1] + (work.params[i + 1] - work.params[i]) * (reach - 1);
       }
     }
-    if (chords >= 2 && last <= 0.006 * run_length && !(Tessellator<D>::give_up_margin * slack[0] < last)) {
+    if (may_retry && !(Tessellator<D>::give_up_margin * slack[0] < last)) {
       retry.params.assign(1, forced[r]);
       retry.points.assign(1, work.points[start - 1]);
       retry.deviation_bounds.clear();
