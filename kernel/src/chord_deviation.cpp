@@ -320,44 +320,31 @@ void split_homogeneous(std::span<const Vec<D + 1>> h, double u, std::span<Vec<D 
 
 namespace {
 
-// The chord from A to B as a unit direction c and a length, and each pole against it:
-// Q = h / w as s = (Q - A).c along the chord and (Q - A) - s c across it. bound_of and
-// hull_bound_of share it, so that their farthest-pole terms are equal to the bit.
+// Each pole against the chord: Q = h / w as s = (Q - A).c along the chord and (Q - A) - s c
+// across it (returned); `out`: how far s lies outside [0, length]; `coordinate`: raised to
+// the pole's largest coordinate. bound_of and hull_bound_of share it, so that their
+// farthest-pole terms are equal to the bit.
 template <int D>
-struct ChordFrame {
-  const Vec<D>& A;
-  double length;
-  Vec<D> c;
-
-  ChordFrame(const Vec<D>& a, const Vec<D>& B) : A(a) {
-    const Vec<D> chord = B - A;
-    length = norm(chord);
-    c = length > 0 ? chord * (1 / length) : chord;  // one division
-  }
-
-  // The pole's offset across the chord; `out`: how far s lies outside [0, length];
-  // `coordinate`: raised to the pole's largest coordinate.
-  Vec<D> across(const Vec<D + 1>& h, double& coordinate, double& out) const {
-    Vec<D> r;
-    const double w = h[D];
-    if (w == 1) {  // a polynomial piece's: no division (h_i / 1 is h_i exactly)
-      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
-        coordinate = std::max(coordinate, std::abs(h[k]));
-        r[k] = h[k] - A[k];
-      }
-    } else {
-      const double inverse = 1 / w;
-      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
-        const double q = h[k] * inverse;
-        coordinate = std::max(coordinate, std::abs(q));
-        r[k] = q - A[k];
-      }
+inline Vec<D> across(const Chord<D>& chord, const Vec<D + 1>& h, double& coordinate, double& out) {
+  Vec<D> r;
+  const double w = h[D];
+  if (w == 1) {  // a polynomial piece's: no division (h_i / 1 is h_i exactly)
+    for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+      coordinate = std::max(coordinate, std::abs(h[k]));
+      r[k] = h[k] - chord.A[k];
     }
-    const double s = dot(r, c);
-    out = std::max(std::max(0.0, -s), s - length);
-    return r - s * c;
+  } else {
+    const double inverse = 1 / w;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) {
+      const double q = h[k] * inverse;
+      coordinate = std::max(coordinate, std::abs(q));
+      r[k] = q - chord.A[k];
+    }
   }
-};
+  const double s = dot(r, chord.c);
+  out = std::max(std::max(0.0, -s), s - chord.length);
+  return r - s * chord.c;
+}
 
 // The rounding allowance of the header's comment.
 double rounding_of(std::size_t n, double coordinate) {
@@ -370,24 +357,23 @@ bool degenerate(double length, double coordinate) { return !(length > 1e-12 * co
 // The farthest pole's distance to the segment plus the rounding: bound_of's own last term,
 // so never below it.
 template <int D, std::size_t N>
-double hull_bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
+double hull_bound_of(std::span<const Vec<D + 1>> h, const Chord<D>& chord) {
   const std::size_t n = N ? N : h.size() - 1;
-  const ChordFrame<D> frame(A, B);
-  double coordinate = std::max(max_abs(A), max_abs(B));
+  double coordinate = chord.coordinate;
   double to_segment2 = 0;
   for (std::size_t i = 0; i <= n; ++i) {
     double out;
-    const Vec<D> across = frame.across(h[i], coordinate, out);
-    to_segment2 = std::max(to_segment2, dot(across, across) + out * out);
+    const Vec<D> r = across(chord, h[i], coordinate, out);
+    to_segment2 = std::max(to_segment2, dot(r, r) + out * out);
   }
-  if (degenerate(frame.length, coordinate)) return std::numeric_limits<double>::infinity();
+  if (degenerate(chord.length, coordinate)) return std::numeric_limits<double>::infinity();
   return std::sqrt(to_segment2) + rounding_of(n, coordinate);
 }
 
 // The bound, its quarter-by-quarter term computed only where the others are above
 // `tighten_above` (it costs as much as all of them together).
 template <int D, std::size_t N>
-double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double tighten_above,
+double bound_of(std::span<const Vec<D + 1>> h, const Chord<D>& chord, double tighten_above,
                 double* truth_above = nullptr) {
   const std::size_t n = N ? N : h.size() - 1;
   // Scratch: on the stack for a fixed degree, else kept between calls (a tessellation asks
@@ -400,25 +386,24 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
   thread_local std::array<double, small> w_small;
   thread_local std::vector<Vec<D>> across_large;
   thread_local std::vector<double> w_large;
-  Vec<D>* across = N ? across_fixed.data() : across_small.data();
+  Vec<D>* across_of = N ? across_fixed.data() : across_small.data();
   double* w = N ? w_fixed.data() : w_small.data();
   if (!N && h.size() > small) {
     across_large.resize(h.size());
     w_large.resize(h.size());
-    across = across_large.data(), w = w_large.data();
+    across_of = across_large.data(), w = w_large.data();
   }
-  const ChordFrame<D> frame(A, B);
-  const double length = frame.length;
+  const double length = chord.length;
   // One pass: each pole Q_i = h_i / w_i as s_i along the chord and W_i across it, in squares
   // until the end (one square root each, not one per pole).
-  double coordinate = std::max(max_abs(A), max_abs(B));
+  double coordinate = chord.coordinate;
   double beyond = 0, hull2 = 0, to_segment2 = 0;  // to_segment: the farthest pole from [A, B]
   for (std::size_t i = 0; i <= n; ++i) {
     w[i] = h[i][D];
     double out;
-    across[i] = frame.across(h[i], coordinate, out);
+    across_of[i] = across(chord, h[i], coordinate, out);
     beyond = std::max(beyond, out);
-    const double a2 = dot(across[i], across[i]);
+    const double a2 = dot(across_of[i], across_of[i]);
     hull2 = std::max(hull2, a2);
     to_segment2 = std::max(to_segment2, a2 + out * out);
   }
@@ -428,7 +413,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     double to_A2 = 0;
     for (std::size_t i = 0; i <= n; ++i) {
       Vec<D> r;
-      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) r[k] = h[i][k] * (1 / w[i]) - A[k];
+      for (std::size_t k = 0; k < static_cast<std::size_t>(D); ++k) r[k] = h[i][k] * (1 / w[i]) - chord.A[k];
       to_A2 = std::max(to_A2, dot(r, r));
     }
     return std::sqrt(to_A2) + length + rounding;
@@ -437,7 +422,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
   if (n >= 1) {
     // N = sum w_i W_i B_i split as (1 - u) N_0 + u N_n + u (1 - u) G(u), likewise w with H.
     const double dn = static_cast<double>(n);
-    const Vec<D> n0 = w[0] * across[0], nn = w[n] * across[n];
+    const Vec<D> n0 = w[0] * across_of[0], nn = w[n] * across_of[n];
     const double alpha = norm(n0), beta = norm(nn);
     // bern: the Bernstein coefficients of the triangle inequality's bound on |N(u)|.
     std::array<double, N ? N + 1 : small> bern;
@@ -446,7 +431,7 @@ double bound_of(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B,
     for (std::size_t j = 0; j + 2 <= n; ++j) {
       const double f = n < small ? split_table.f[n][j] : static_cast<double>(j + 1) / dn;
       const double lift = n < small ? split_table.lift[n][j] : split_lift(n, j);
-      const Vec<D> r = w[j + 1] * across[j + 1] - ((1 - f) * n0 + f * nn);
+      const Vec<D> r = w[j + 1] * across_of[j + 1] - ((1 - f) * n0 + f * nn);
       if (n == 3) r_cubic[j] = r;
       const double r2 = dot(r, r);
       g2_max = std::max(g2_max, r2 * lift * lift);
@@ -492,7 +477,7 @@ double homogeneous_distance_to_segment(const Vec<D + 1>& h, const Vec<D>& A, con
 // farther than refine_above from the segment, so is the curve, no halving can bring the bound
 // to refine_above, and `whole` stands.
 template <int D, std::size_t N>
-double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double whole, double refine_above,
+double refine(std::span<const Vec<D + 1>> h, const Chord<D>& chord, double whole, double refine_above,
               int depth, std::span<Vec<D + 1>> scratch) {
   const std::size_t n = N ? N : h.size() - 1;
   const std::span<Vec<D + 1>> left = scratch.first(n + 1), right = scratch.subspan(n + 1, n + 1);
@@ -512,12 +497,12 @@ double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, d
     half_power *= 0.5;
     right[i] *= half_power;
   }
-  if (homogeneous_distance_to_segment<D>(right[0], A, B) > refine_above) return whole;
+  if (homogeneous_distance_to_segment<D>(right[0], chord.A, chord.B) > refine_above) return whole;
   double halves = 0;
   for (const std::span<Vec<D + 1>> half : {left, right}) {
-    double e = bound_of<D, N>(std::span<const Vec<D + 1>>(half), A, B, 0.9 * refine_above);
+    double e = bound_of<D, N>(std::span<const Vec<D + 1>>(half), chord, 0.9 * refine_above);
     if (e > refine_above && depth > 1)
-      e = refine<D, N>(half, A, B, e, refine_above, depth - 1, scratch.subspan(2 * (n + 1)));
+      e = refine<D, N>(half, chord, e, refine_above, depth - 1, scratch.subspan(2 * (n + 1)));
     halves = std::max(halves, e);
     if (halves >= whole) return whole;
   }
@@ -527,29 +512,48 @@ double refine(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, d
 }  // namespace
 
 template <int D>
-double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
-  return with_degree(h.size() - 1, [&](auto degree) { return bound_of<D, degree()>(h, A, B, 0.0); });
+Chord<D>::Chord(const Vec<D>& a, const Vec<D>& b) : A(a), B(b) {
+  const Vec<D> chord = B - A;
+  length = norm(chord);
+  c = length > 0 ? chord * (1 / length) : chord;  // one division
+  coordinate = std::max(max_abs(A), max_abs(B));
 }
 
 template <int D>
-double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
-                             int depth) {
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
+  const Chord<D> chord(A, B);
+  return with_degree(h.size() - 1, [&](auto degree) { return bound_of<D, degree()>(h, chord, 0.0); });
+}
+
+template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Chord<D>& chord, double refine_above, int depth) {
   return with_degree(h.size() - 1, [&](auto degree) {
     constexpr std::size_t N = degree();
     // Bounds well below refine_above are not tightened: 0.9 of it. Nor those of a curve
     // known to stray farther than refine_above (no halving can pass it).
     double truth_above = 0;
-    const double whole = bound_of<D, N>(h, A, B, 0.9 * refine_above, &truth_above);
+    const double whole = bound_of<D, N>(h, chord, 0.9 * refine_above, &truth_above);
     if (whole <= refine_above || depth <= 0 || h.size() < 3 || truth_above > refine_above) return whole;
     thread_local std::vector<Vec<D + 1>> scratch;
     scratch.resize(2 * h.size() * static_cast<std::size_t>(depth));
-    return refine<D, N>(h, A, B, whole, refine_above, depth, std::span<Vec<D + 1>>(scratch));
+    return refine<D, N>(h, chord, whole, refine_above, depth, std::span<Vec<D + 1>>(scratch));
   });
 }
 
 template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
+                             int depth) {
+  return chord_deviation_bound<D>(h, Chord<D>(A, B), refine_above, depth);
+}
+
+template <int D>
+double chord_hull_bound(std::span<const Vec<D + 1>> h, const Chord<D>& chord) {
+  return with_degree(h.size() - 1, [&](auto degree) { return hull_bound_of<D, degree()>(h, chord); });
+}
+
+template <int D>
 double chord_hull_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B) {
-  return with_degree(h.size() - 1, [&](auto degree) { return hull_bound_of<D, degree()>(h, A, B); });
+  return chord_hull_bound<D>(h, Chord<D>(A, B));
 }
 
 template <int D>
@@ -571,6 +575,12 @@ template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&,
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);
 template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&, double, int);
 template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&, double, int);
+template struct Chord<2>;
+template struct Chord<3>;
+template double chord_deviation_bound<2>(std::span<const Vec<3>>, const Chord<2>&, double, int);
+template double chord_deviation_bound<3>(std::span<const Vec<4>>, const Chord<3>&, double, int);
+template double chord_hull_bound<2>(std::span<const Vec<3>>, const Chord<2>&);
+template double chord_hull_bound<3>(std::span<const Vec<4>>, const Chord<3>&);
 template double chord_hull_bound<2>(std::span<const Vec<3>>, const Vec<2>&, const Vec<2>&);
 template double chord_hull_bound<3>(std::span<const Vec<4>>, const Vec<3>&, const Vec<3>&);
 template double chord_deviation_bound<2>(const Bezier<2>&, double, double, const Vec<2>&, const Vec<2>&);

@@ -295,47 +295,49 @@ struct Tessellator {
     return f;
   }
 
-  // The curve over [a, b] as Bézier parts, one per piece it crosses (de Casteljau once per
-  // part), and their certified bound against the chord from A to B: B is given, or else the
-  // last part's end (plain de Casteljau, for trials).
+  // The curve over [a, b] as Bézier parts, one per piece it crosses, and their certified
+  // bound against the chord from A to B: B is given, or else the last part's end (plain de
+  // Casteljau, for trials). The first part is restricted from the From's rest of its piece
+  // (de Casteljau once), or is that rest; whole pieces between are read in place; the last,
+  // where it is another piece, is that piece restricted.
   struct Trial {
-    std::vector<Vec<D + 1>> poles;  // the parts, `size` poles each, one after the other: storage reused
-    std::size_t size = 0, count = 0;
+    std::vector<std::span<const Vec<D + 1>>> parts;
+    std::vector<Vec<D + 1>> first, last;  // the first and last parts' poles: storage reused
     Vec<D> B;
     // Where the trial is one part inside f's piece, ending before the piece's end: the rest
     // of the piece from the trial's end (the other side of the same de Casteljau split), the
     // next From's `right` if the trial's end becomes the vertex. `rest_end` NaN otherwise.
     std::vector<Vec<D + 1>> rest;
     double rest_end = std::numeric_limits<double>::quiet_NaN();
-    std::span<Vec<D + 1>> next() {
-      if (poles.size() < (count + 1) * size) poles.resize((count + 1) * size);
-      return std::span<Vec<D + 1>>(poles).subspan(count++ * size, size);
-    }
-    std::span<const Vec<D + 1>> part(std::size_t i) const {
-      return std::span<const Vec<D + 1>>(poles).subspan(i * size, size);
-    }
   };
 
+  // (Trial's spans into f.right stay valid until f is set up again, after the trial's use.)
   void cut(const From& f, double b, Trial& out) const {
-    out.count = 0, out.size = f.right.size();
+    out.parts.clear();
+    const std::size_t size = f.right.size();
     const Piece<D>& first = pieces[f.k];
     out.rest_end = std::numeric_limits<double>::quiet_NaN();
     if (b <= first.last || f.k + 1 == pieces.size()) {
       const double v = f.to_end > 0 ? std::min((b - f.a) * f.to_end, 1.0) : 1.0;
+      out.first.resize(size);
       if (b < first.last && v > 0 && v < 1) {
-        out.rest.resize(out.size);
-        split_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), v, out.next(), std::span<Vec<D + 1>>(out.rest));
+        out.rest.resize(size);
+        split_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), v, std::span<Vec<D + 1>>(out.first),
+                             std::span<Vec<D + 1>>(out.rest));
         out.rest_end = b;
       } else {
-        restrict_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), 0.0, v, out.next());
+        restrict_homogeneous<D>(std::span<const Vec<D + 1>>(f.right), 0.0, v, std::span<Vec<D + 1>>(out.first));
       }
+      out.parts.emplace_back(out.first);
     } else {
-      std::ranges::copy(f.right, out.next().begin());
+      out.parts.emplace_back(f.right);
       std::size_t k = f.k + 1;
-      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) std::ranges::copy(pieces[k].h, out.next().begin());
-      restrict_homogeneous<D>(pieces[k].h, 0.0, pieces[k].local(b), out.next());
+      for (; k + 1 < pieces.size() && pieces[k].last < b; ++k) out.parts.push_back(pieces[k].h);
+      out.last.resize(size);
+      restrict_homogeneous<D>(pieces[k].h, 0.0, pieces[k].local(b), std::span<Vec<D + 1>>(out.last));
+      out.parts.emplace_back(out.last);
     }
-    out.B = project<D>(out.part(out.count - 1).back());
+    out.B = project<D>(out.parts.back().back());
   }
 
   // Where a part's bound is over the tolerance, halving the part (up to 4 times) may show the
@@ -346,14 +348,15 @@ struct Tessellator {
   // the next hull bound is no larger than the maximum so far (none after it could raise it):
   // the same maximum, to the bit.
   double certify(const From& f, const Trial& t, const Vec<D>& B) const {
+    const Chord<D> chord(f.A, B);
     const auto part_bound = [&](std::size_t i) {
-      return chord_deviation_bound<D>(t.part(i), f.A, B, options.tolerance, 4) + (i == 0 ? f.chained * split_rounding : 0.0);
+      return chord_deviation_bound<D>(t.parts[i], chord, options.tolerance, 4) + (i == 0 ? f.chained * split_rounding : 0.0);
     };
-    if (t.count == 1) return part_bound(0);
+    if (t.parts.size() == 1) return part_bound(0);
     thread_local std::vector<std::pair<double, std::size_t>> order;
     order.clear();
-    for (std::size_t i = 0; i < t.count; ++i)
-      order.emplace_back(chord_hull_bound<D>(t.part(i), f.A, B) + (i == 0 ? f.chained * split_rounding : 0.0), i);
+    for (std::size_t i = 0; i < t.parts.size(); ++i)
+      order.emplace_back(chord_hull_bound<D>(t.parts[i], chord) + (i == 0 ? f.chained * split_rounding : 0.0), i);
     std::sort(order.begin(), order.end(), std::greater<>());
     double e = 0;
     for (const auto& [hull, i] : order) {
@@ -617,8 +620,8 @@ double chord_bound(const BSpline<D>& curve, double a, double b, const Vec<D>& A,
   typename Tessellator<D>::Trial trial;
   tess.cut(f, b, trial);
   double e = 0;
-  for (std::size_t i = 0; i < trial.count; ++i)
-    e = std::max(e, chord_deviation_bound<D>(trial.part(i), A, B, refine_above, 4));
+  const Chord<D> chord(A, B);
+  for (const auto& part : trial.parts) e = std::max(e, chord_deviation_bound<D>(part, chord, refine_above, 4));
   return e;
 }
 

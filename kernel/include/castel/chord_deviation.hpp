@@ -47,6 +47,18 @@ template <int D>
 void split_homogeneous(std::span<const Vec<D + 1>> h, double u, std::span<Vec<D + 1>> left,
                        std::span<Vec<D + 1>> right);
 
+/// The segment [A, B] with its unit direction and length worked out once, for the bounds of
+/// several curves against one chord (a tessellation trial's parts, one per piece it crosses):
+/// the bounds are those of the overloads taking A and B, to the bit.
+template <int D>
+struct Chord {
+  Chord(const Vec<D>& A, const Vec<D>& B);
+  Vec<D> A, B;
+  Vec<D> c;           // (B - A) / |B - A|, or B - A where that has no length
+  double length;      // |B - A|
+  double coordinate;  // the largest |coordinate| of A and B
+};
+
 /// The certified bound of the header's comment for the curve with homogeneous control points
 /// `h` (all of it) and the segment [A, B].
 template <int D>
@@ -61,13 +73,21 @@ template <int D>
 double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B, double refine_above,
                              int depth);
 
-/// An upper bound on both chord_deviation_bound overloads above, at a fraction of their
+/// The same against a chord set up once.
+template <int D>
+double chord_deviation_bound(std::span<const Vec<D + 1>> h, const Chord<D>& chord, double refine_above, int depth);
+
+/// An upper bound on the chord_deviation_bound overloads above, at a fraction of their
 /// cost: the farthest control point's distance to the segment (the convex hull) plus the
 /// same rounding allowance, computed by the same operations, so never below them; infinity
 /// for a chord of (nearly) no length. A maximum over several parts need not bound a part
 /// whose hull bound is no larger than the maximum so far.
 template <int D>
 double chord_hull_bound(std::span<const Vec<D + 1>> h, const Vec<D>& A, const Vec<D>& B);
+
+/// The same against a chord set up once.
+template <int D>
+double chord_hull_bound(std::span<const Vec<D + 1>> h, const Chord<D>& chord);
 
 /// The same for `curve` over [u0, u1].
 template <int D>
