@@ -516,14 +516,14 @@ struct Tessellator {
         if (!(x > a)) x = std::nextafter(a, tb);
         cut(f, x, trial);
         const double e = certify(f, trial, trial.B);
-        const double g = std::sqrt(e) - target;
         if (e <= tol) {
-          lo = x, g_lo = g, e_lo = e, B_trial = trial.B;
+          lo = x, e_lo = e, B_trial = trial.B;
           if (x == tb || e >= window * tol) break;
+          g_lo = std::sqrt(e) - target;  // (not before: most trials end the search)
           if (kept == -1) g_hi *= 0.5;
           kept = -1;
         } else {
-          hi = x, g_hi = g, bracketed = true;
+          hi = x, g_hi = std::sqrt(e) - target, bracketed = true;
           if (kept == 1) g_lo *= 0.5;
           kept = 1;
         }
