@@ -114,11 +114,15 @@ function(castel_test_with_occt target)
   target_compile_definitions(${target} PRIVATE CASTEL_TEST_WITH_OCCT=$<BOOL:$<TARGET_EXISTS:castel_occt>>)
 endfunction()
 
-# The bundled sample's test rebuilds it with the command-line tool's generator and reads its
-# STEP and IGES files where the OCCT adapter is built.
+# The bundled sample's test rebuilds it with the command-line tool's generator (its library
+# where the tool is built) and reads its STEP and IGES files where the OCCT adapter is built.
 if(TARGET test_samples)
-  target_sources(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/carbody_sample.cpp)
-  target_include_directories(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
+  if(TARGET castel_cli_sample)
+    target_link_libraries(test_samples PRIVATE castel_cli_sample)
+  else()
+    target_sources(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src/carbody_sample.cpp)
+    target_include_directories(test_samples PRIVATE ${PROJECT_SOURCE_DIR}/plugins/cli/src)
+  endif()
   castel_test_with_occt(test_samples)
 endif()
 

@@ -15,8 +15,13 @@ endif()
 if(NOT (TARGET castel_occt AND TARGET castel_cgal))
   list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "command_verify\\.cpp$")
 endif()
+# The bundled car-body sample's generator, compiled once for the tool and test_samples.
+list(FILTER CASTEL_CLI_SOURCES EXCLUDE REGEX "carbody_sample\\.cpp$")
+add_library(castel_cli_sample STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/carbody_sample.cpp)
+target_include_directories(castel_cli_sample PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(castel_cli_sample PUBLIC castel::kernel castel::json PRIVATE castel_warnings)
 add_executable(castel ${CASTEL_CLI_SOURCES})
-target_link_libraries(castel PRIVATE castel_cli_report castel::kernel castel::json CLI11::CLI11 fmt::fmt
+target_link_libraries(castel PRIVATE castel_cli_report castel_cli_sample castel::kernel castel::json CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json TBB::tbb castel_warnings)
 # CLI11 (header only) is seconds of every command's compile; parsed once here.
 target_precompile_headers(castel PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h> <algorithm>
