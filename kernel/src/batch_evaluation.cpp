@@ -339,19 +339,48 @@ void run_derivatives_fixed(const double* c, int p, std::size_t stride, double ce
 // derivatives_avx2, sorted D2 cubic 5.9 -> 4.4, rational 10.1 -> 6.2.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CASTEL_BATCH_AVX2 1
-// Four points' coordinates (one register each) stored as the points, by a register transpose.
-__attribute__((target("avx2"), always_inline)) inline void store_points(__m256d x, __m256d y, double* o) {
-  const __m256d lo = _mm256_unpacklo_pd(x, y), hi = _mm256_unpackhi_pd(x, y);  // x0 y0 x2 y2, x1 y1 x3 y3
-  _mm256_storeu_pd(o, _mm256_permute2f128_pd(lo, hi, 0x20));
-  _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(lo, hi, 0x31));
-}
-__attribute__((target("avx2"), always_inline)) inline void store_points(__m256d x, __m256d y, __m256d z, double* o) {
-  const __m256d xy = _mm256_unpacklo_pd(x, y);      // x0 y0 x2 y2
-  const __m256d zx = _mm256_shuffle_pd(z, x, 0xA);  // z0 x1 z2 x3
-  const __m256d yz = _mm256_unpackhi_pd(y, z);      // y1 z1 y3 z3
-  _mm256_storeu_pd(o, _mm256_permute2f128_pd(xy, zx, 0x20));
-  _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(yz, xy, 0x30));
-  _mm256_storeu_pd(o + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
+// Four points' W values (one register each, value k of point l in lane l of v[k]) stored as
+// the points' W consecutive doubles: the points of a 2D or 3D run by one register transpose,
+// wider ones by 4 x 4 transposes, then pairs, then single values.
+template <std::size_t W>
+__attribute__((target("avx2"), always_inline)) inline void store_lanes(const __m256d* v, double* o) {
+  if constexpr (W == 2) {
+    const __m256d lo = _mm256_unpacklo_pd(v[0], v[1]), hi = _mm256_unpackhi_pd(v[0], v[1]);  // x0 y0 x2 y2, x1 y1 x3 y3
+    _mm256_storeu_pd(o, _mm256_permute2f128_pd(lo, hi, 0x20));
+    _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(lo, hi, 0x31));
+  } else if constexpr (W == 3) {
+    const __m256d xy = _mm256_unpacklo_pd(v[0], v[1]);     // x0 y0 x2 y2
+    const __m256d zx = _mm256_shuffle_pd(v[2], v[0], 0xA);  // z0 x1 z2 x3
+    const __m256d yz = _mm256_unpackhi_pd(v[1], v[2]);     // y1 z1 y3 z3
+    _mm256_storeu_pd(o, _mm256_permute2f128_pd(xy, zx, 0x20));
+    _mm256_storeu_pd(o + 4, _mm256_permute2f128_pd(yz, xy, 0x30));
+    _mm256_storeu_pd(o + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
+  } else {
+    std::size_t k = 0;
+    for (; k + 4 <= W; k += 4) {
+      const __m256d t0 = _mm256_unpacklo_pd(v[k], v[k + 1]), t1 = _mm256_unpackhi_pd(v[k], v[k + 1]);
+      const __m256d t2 = _mm256_unpacklo_pd(v[k + 2], v[k + 3]), t3 = _mm256_unpackhi_pd(v[k + 2], v[k + 3]);
+      _mm256_storeu_pd(o + k, _mm256_permute2f128_pd(t0, t2, 0x20));
+      _mm256_storeu_pd(o + W + k, _mm256_permute2f128_pd(t1, t3, 0x20));
+      _mm256_storeu_pd(o + 2 * W + k, _mm256_permute2f128_pd(t0, t2, 0x31));
+      _mm256_storeu_pd(o + 3 * W + k, _mm256_permute2f128_pd(t1, t3, 0x31));
+    }
+    if (k + 2 <= W) {
+      const __m256d lo = _mm256_unpacklo_pd(v[k], v[k + 1]), hi = _mm256_unpackhi_pd(v[k], v[k + 1]);
+      _mm_storeu_pd(o + k, _mm256_castpd256_pd128(lo));
+      _mm_storeu_pd(o + W + k, _mm256_castpd256_pd128(hi));
+      _mm_storeu_pd(o + 2 * W + k, _mm256_extractf128_pd(lo, 1));
+      _mm_storeu_pd(o + 3 * W + k, _mm256_extractf128_pd(hi, 1));
+      k += 2;
+    }
+    if (k < W) {
+      const __m128d lo = _mm256_castpd256_pd128(v[k]), hi = _mm256_extractf128_pd(v[k], 1);
+      _mm_storel_pd(o + k, lo);
+      _mm_storeh_pd(o + W + k, lo);
+      _mm_storel_pd(o + 2 * W + k, hi);
+      _mm_storeh_pd(o + 3 * W + k, hi);
+    }
+  }
 }
 // A rational sorted run in blocks of 8 points, coordinates side by side: four Horner chains
 // per 4 points (GCC's own vectorisation of horner_points works in the points' layout, where
@@ -383,12 +412,9 @@ __attribute__((target("avx2,fma"), flatten)) void rational_run_avx2(const double
       }
     for (std::size_t h = 0; h < 2; ++h) {
       const __m256d inverse = _mm256_div_pd(one, acc[D][h]);
-      double* o = &out[i + 4 * h][0];
-      if constexpr (D == 2)
-        store_points(_mm256_mul_pd(acc[0][h], inverse), _mm256_mul_pd(acc[1][h], inverse), o);
-      else
-        store_points(_mm256_mul_pd(acc[0][h], inverse), _mm256_mul_pd(acc[1][h], inverse),
-                     _mm256_mul_pd(acc[2][h], inverse), o);
+      __m256d v[D];
+      for (std::size_t d = 0; d < D; ++d) v[d] = _mm256_mul_pd(acc[d][h], inverse);
+      store_lanes<D>(v, &out[i + 4 * h][0]);
     }
   }
   for (; i < n; ++i) horner_points<D, M, 1>(c, p, centre, inverse_radius, t + i, out + i);
@@ -461,35 +487,6 @@ std::size_t horner_lanes_dispatched(const double* lanes, int pieces, int p, cons
     case 2: return horner_lanes_avx2<D, M, 2>(lanes, p, breaks, right, t, n, out);
     case 3: return horner_lanes_avx2<D, M, 3>(lanes, p, breaks, right, t, n, out);
     default: return horner_lanes_avx2<D, M, 4>(lanes, p, breaks, right, t, n, out);
-  }
-}
-// Four points' W values (one register each, value k of point l in lane l of v[k]) stored as
-// the points' W consecutive doubles: 4 x 4 transposes, then pairs, then single values.
-template <std::size_t W>
-__attribute__((target("avx2"), always_inline)) inline void store_lanes(const __m256d* v, double* o) {
-  std::size_t k = 0;
-  for (; k + 4 <= W; k += 4) {
-    const __m256d t0 = _mm256_unpacklo_pd(v[k], v[k + 1]), t1 = _mm256_unpackhi_pd(v[k], v[k + 1]);
-    const __m256d t2 = _mm256_unpacklo_pd(v[k + 2], v[k + 3]), t3 = _mm256_unpackhi_pd(v[k + 2], v[k + 3]);
-    _mm256_storeu_pd(o + k, _mm256_permute2f128_pd(t0, t2, 0x20));
-    _mm256_storeu_pd(o + W + k, _mm256_permute2f128_pd(t1, t3, 0x20));
-    _mm256_storeu_pd(o + 2 * W + k, _mm256_permute2f128_pd(t0, t2, 0x31));
-    _mm256_storeu_pd(o + 3 * W + k, _mm256_permute2f128_pd(t1, t3, 0x31));
-  }
-  if (k + 2 <= W) {
-    const __m256d lo = _mm256_unpacklo_pd(v[k], v[k + 1]), hi = _mm256_unpackhi_pd(v[k], v[k + 1]);
-    _mm_storeu_pd(o + k, _mm256_castpd256_pd128(lo));
-    _mm_storeu_pd(o + W + k, _mm256_castpd256_pd128(hi));
-    _mm_storeu_pd(o + 2 * W + k, _mm256_extractf128_pd(lo, 1));
-    _mm_storeu_pd(o + 3 * W + k, _mm256_extractf128_pd(hi, 1));
-    k += 2;
-  }
-  if (k < W) {
-    const __m128d lo = _mm256_castpd256_pd128(v[k]), hi = _mm256_extractf128_pd(v[k], 1);
-    _mm_storel_pd(o + k, lo);
-    _mm_storeh_pd(o + W + k, lo);
-    _mm_storel_pd(o + 2 * W + k, hi);
-    _mm_storeh_pd(o + 3 * W + k, hi);
   }
 }
 // Derivatives 0..K (no order above them asked) on blocks of 4 points: all (K + 1) M Horner
