@@ -685,27 +685,26 @@ Tessellation<D> tessellate(const BSpline<D>& curve, const TessellationOptions& o
     const std::size_t chords = work.params.size() - start;
     const double run_length = forced[r + 1] - forced[r], last = work.params.back() - work.params[work.params.size() - 2];
     using Guide = typename Tessellator<D>::Guide;
-    const bool may_retry = chords >= 2 && chords <= Tessellator<D>::retry_most_chords && last <= 0.006 * run_length;
-    if (may_retry) {
+    if (chords >= 2 && chords <= Tessellator<D>::retry_most_chords && last <= 0.006 * run_length) {
       slack.assign(chords, 0.0);
       for (std::size_t j = chords - 1; j-- > 0;) {
         const std::size_t i = start - 1 + j;
         const double reach = std::sqrt(Tessellator<D>::retry_window * options.tolerance / work.deviation_bounds[i]);
         slack[j] = slack[j + 1] + (work.params[i + 1] - work.params[i]) * (reach - 1);
       }
-    }
-    if (may_retry && !(Tessellator<D>::give_up_margin * slack[0] < last)) {
-      retry.params.assign(1, forced[r]);
-      retry.points.assign(1, work.points[start - 1]);
-      retry.deviation_bounds.clear();
-      const Guide guide{work.params, work.deviation_bounds, start - 1, slack, last};
-      tess.run(forced[r + 1], retry, Tessellator<D>::retry_window, &guide);
-      if (retry.params.back() == forced[r + 1] && retry.params.size() - 1 < chords) {
-        work.params.resize(start), work.points.resize(start), work.deviation_bounds.resize(start - 1);
-        work.params.insert(work.params.end(), retry.params.begin() + 1, retry.params.end());
-        work.points.insert(work.points.end(), retry.points.begin() + 1, retry.points.end());
-        work.deviation_bounds.insert(work.deviation_bounds.end(), retry.deviation_bounds.begin(),
-                                     retry.deviation_bounds.end());
+      if (!(Tessellator<D>::give_up_margin * slack[0] < last)) {
+        retry.params.assign(1, forced[r]);
+        retry.points.assign(1, work.points[start - 1]);
+        retry.deviation_bounds.clear();
+        const Guide guide{work.params, work.deviation_bounds, start - 1, slack, last};
+        tess.run(forced[r + 1], retry, Tessellator<D>::retry_window, &guide);
+        if (retry.params.back() == forced[r + 1] && retry.params.size() - 1 < chords) {
+          work.params.resize(start), work.points.resize(start), work.deviation_bounds.resize(start - 1);
+          work.params.insert(work.params.end(), retry.params.begin() + 1, retry.params.end());
+          work.points.insert(work.points.end(), retry.points.begin() + 1, retry.points.end());
+          work.deviation_bounds.insert(work.deviation_bounds.end(), retry.deviation_bounds.begin(),
+                                       retry.deviation_bounds.end());
+        }
       }
     }
     work.forced.push_back(work.params.size() - 1);
